@@ -1,0 +1,68 @@
+<?xml version="1.0"?>
+<!--
+  Battery: electrical energy drawn by the propulsion motor, integrated over every FDM step.
+
+  Interface
+  =========
+  Inputs:
+    fcs/throttle-applied-norm           throttle the motor received on the previous pass [0-1]
+    propulsion/engine[0]/current-amperes motor current of the previous pass [A]
+  Overridable constants (set by the airframe or by skysurf from the airframe metadata):
+    electrical/battery/capacity-wh      usable pack energy [Wh] (default 50)
+    electrical/battery/volts            pack voltage, equal to the motor's maxvolts [V]
+  Outputs:
+    electrical/battery/power-w          electrical power V * throttle * I [W]
+    electrical/battery/energy-used-wh   energy drawn since the start [Wh]
+    electrical/battery/soc              state of charge [0-1]
+    electrical/battery/available        1 while energy remains, 0 when empty (cuts the motor)
+
+  The motor applies V = volts * throttle, so the electrical power is volts * throttle * I.
+  This system runs at the start of each pass, before the flight-control channel and the
+  propulsion model, so it integrates the power of the previous pass (the throttle kept in
+  fcs/throttle-applied-norm and the current that propulsion computed from it). The
+  integrator is JSBSim's trapezoidal one, scaled from joules to watt-hours.
+-->
+<system name="battery">
+  <property value="50.0"> electrical/battery/capacity-wh </property>
+  <property value="11.1"> electrical/battery/volts </property>
+  <property value="1"> electrical/battery/available </property>
+  <property value="0"> fcs/throttle-applied-norm </property>
+
+  <channel name="battery">
+    <fcs_function name="electrical/battery/power">
+      <function>
+        <product>
+          <property> electrical/battery/volts </property>
+          <property> fcs/throttle-applied-norm </property>
+          <abs> <property> propulsion/engine[0]/current-amperes </property> </abs>
+        </product>
+      </function>
+      <output> electrical/battery/power-w </output>
+    </fcs_function>
+    <integrator name="electrical/battery/energy-integrator">
+      <input> electrical/battery/power-w </input>
+      <c1> 2.7777777777777776e-04 </c1>
+      <output> electrical/battery/energy-used-wh </output>
+    </integrator>
+    <fcs_function name="electrical/battery/state-of-charge">
+      <function>
+        <max>
+          <value> 0 </value>
+          <difference>
+            <value> 1 </value>
+            <quotient>
+              <property> electrical/battery/energy-used-wh </property>
+              <property> electrical/battery/capacity-wh </property>
+            </quotient>
+          </difference>
+        </max>
+      </function>
+      <output> electrical/battery/soc </output>
+    </fcs_function>
+    <switch name="electrical/battery/available-switch">
+      <default value="0"/>
+      <test value="1"> electrical/battery/soc gt 0 </test>
+      <output> electrical/battery/available </output>
+    </switch>
+  </channel>
+</system>

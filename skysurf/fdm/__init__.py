@@ -1,0 +1,1 @@
+"""skysurf.fdm."""

@@ -1,0 +1,147 @@
+"""An airframe folder: its JSBSim model, its metadata, and the checks made before JSBSim sees it.
+
+One folder is one airframe: `<dir>/<name>.xml` (the JSBSim model, named after the folder),
+`<dir>/Engines/` and `<dir>/Systems/`, and `<dir>/airframe.toml`, the few facts skysurf needs
+that JSBSim does not carry (battery capacity, limits, camera angle, climb throttle). Another
+airframe is another folder, not other code.
+"""
+
+from __future__ import annotations
+
+import tomllib
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+from functools import cached_property
+from pathlib import Path
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from skysurf.errors import AirframeError
+
+METADATA_FILE = "airframe.toml"
+REPO_AIRCRAFT_DIR = Path(__file__).resolve().parents[2] / "aircraft"
+DEFAULT_AIRFRAME = "phoenix2400"
+
+
+class _Frozen(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class AirframeInfo(_Frozen):
+    description: str = ""
+
+
+class BatteryInfo(_Frozen):
+    capacity_wh: float = Field(50.0, gt=0)
+    volts: float = Field(11.1, gt=0)
+
+
+class LimitsInfo(_Frozen):
+    bank_max_deg: float = Field(45.0, gt=0, lt=80)
+    airspeed_min_mps: float = Field(7.5, gt=0)
+    airspeed_max_mps: float = Field(20.0, gt=0)
+    pitch_max_deg: float = Field(20.0, gt=0, lt=60)
+
+    @model_validator(mode="after")
+    def _speeds_ordered(self) -> LimitsInfo:
+        if self.airspeed_min_mps >= self.airspeed_max_mps:
+            raise ValueError("airspeed_min_mps must be below airspeed_max_mps")
+        return self
+
+
+class CameraInfo(_Frozen):
+    fov_deg: float = Field(60.0, gt=0, lt=180)
+
+
+class MotorInfo(_Frozen):
+    climb_throttle: float = Field(0.8, gt=0, le=1)
+
+
+class AirframeMetadata(_Frozen):
+    """The contents of `airframe.toml`; every section optional, every key checked."""
+
+    airframe: AirframeInfo = AirframeInfo()
+    battery: BatteryInfo = BatteryInfo()
+    limits: LimitsInfo = LimitsInfo()
+    camera: CameraInfo = CameraInfo()
+    motor: MotorInfo = MotorInfo()
+
+
+def _pydantic_key(err: dict) -> str:
+    return ".".join(str(p) for p in err["loc"]) or "(file)"
+
+
+@dataclass(frozen=True)
+class Airframe:
+    """A validated airframe folder (paths only; JSBSim is not touched here)."""
+
+    folder: Path
+
+    @property
+    def name(self) -> str:
+        return self.folder.name
+
+    @property
+    def model_xml(self) -> Path:
+        return self.folder / f"{self.name}.xml"
+
+    @property
+    def engines_dir(self) -> Path:
+        return self.folder / "Engines"
+
+    @property
+    def systems_dir(self) -> Path:
+        return self.folder / "Systems"
+
+    @cached_property
+    def metadata(self) -> AirframeMetadata:
+        return load_metadata(self.folder / METADATA_FILE)
+
+    def xml_files(self) -> list[Path]:
+        return sorted(p for p in self.folder.rglob("*.xml") if p.is_file())
+
+
+def resolve_airframe(folder: str | Path | None = None) -> Airframe:
+    """Check an airframe folder before JSBSim reads it; raise AirframeError naming the file."""
+    path = Path(folder) if folder is not None else REPO_AIRCRAFT_DIR / DEFAULT_AIRFRAME
+    if not path.exists():
+        raise AirframeError(path, "airframe folder not found")
+    if not path.is_dir():
+        raise AirframeError(path, "not a folder (--aircraft takes an airframe folder)")
+    af = Airframe(path.resolve())
+    if not af.model_xml.is_file():
+        raise AirframeError(
+            path, f"no model file {af.model_xml.name} (the JSBSim file is named after its folder)"
+        )
+    for xml in af.xml_files():
+        check_xml(xml)
+    root = ET.parse(af.model_xml).getroot()
+    if root.tag != "fdm_config":
+        raise AirframeError(af.model_xml, f"root element is <{root.tag}>, expected <fdm_config>")
+    _ = af.metadata  # validates airframe.toml now, not mid-run
+    return af
+
+
+def check_xml(path: Path) -> None:
+    """Parse one XML file in Python so a malformed one gets a one-line message with its line."""
+    try:
+        ET.parse(path)
+    except ET.ParseError as exc:
+        line, col = exc.position
+        msg = str(exc).split(":")[0]
+        raise AirframeError(path, f"malformed XML at line {line}, column {col}: {msg}") from None
+
+
+def load_metadata(path: Path) -> AirframeMetadata:
+    """Read and validate `airframe.toml`; a missing file means code defaults."""
+    if not path.exists():
+        return AirframeMetadata()
+    try:
+        data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except tomllib.TOMLDecodeError as exc:
+        raise AirframeError(path, f"malformed TOML: {exc}") from None
+    try:
+        return AirframeMetadata.model_validate(data)
+    except ValidationError as exc:
+        err = exc.errors()[0]
+        raise AirframeError(path, err["msg"], key=_pydantic_key(err)) from None
