@@ -1,4 +1,4 @@
-"""The only unit-conversion constants in skysurf (SI inside, JSBSim's imperial units at the edge)."""
+"""The only unit-conversion constants in skysurf (SI inside, imperial at the JSBSim edge)."""
 
 import math
 

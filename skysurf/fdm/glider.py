@@ -35,6 +35,8 @@ INTEGRATORS = {
 MAX_TAS_MPS = 100.0
 MAX_RATE_RADPS = 40.0
 ALT_RANGE_M = (-500.0, 20000.0)
+_MAX_TAS_FPS = MAX_TAS_MPS * FT_PER_M
+_MAX_RATE_SQ = MAX_RATE_RADPS**2
 
 
 @dataclass(frozen=True)
@@ -180,6 +182,11 @@ class Glider:
         self._get_lon = n["lon_rad"].get_raw
         self._get_alt = n["alt_m"].get_raw
         self._get_tas_fps = n["tas_mps"].get_raw
+        self._get_p = n["p_radps"].get_raw
+        self._get_q = n["q_radps"].get_raw
+        self._get_r = n["r_radps"].get_raw
+        self._get_roll = n["roll_rad"].get_raw
+        self._get_pitch = n["pitch_rad"].get_raw
         self._set_wn = n["wind_north_mps"].set_raw
         self._set_we = n["wind_east_mps"].set_raw
         self._set_wd = n["wind_down_mps"].set_raw
@@ -204,13 +211,18 @@ class Glider:
 
     # ---- inputs --------------------------------------------------------------------------
     def set_wind_enu(self, east_mps: float, north_mps: float, up_mps: float) -> None:
-        """Set the air-mass velocity (east, north, up; m/s). An updraft is a positive up."""
-        if (east_mps, north_mps, up_mps) == self._wind_enu:
-            return
+        """Set the air-mass velocity (east, north, up; m/s). An updraft is a positive up.
+
+        Only components that changed are written: in the loop the updraft changes every
+        wind tick while a horizontal wind, if any, is constant.
+        """
+        e0, n0, u0 = self._wind_enu
+        if up_mps != u0:
+            self._set_wd(-up_mps * FT_PER_M)
+        if east_mps != e0 or north_mps != n0:
+            self._set_we(east_mps * FT_PER_M)
+            self._set_wn(north_mps * FT_PER_M)
         self._wind_enu = (east_mps, north_mps, up_mps)
-        self._set_we(east_mps * FT_PER_M)
-        self._set_wn(north_mps * FT_PER_M)
-        self._set_wd(-up_mps * FT_PER_M)
 
     def set_controls(
         self,
@@ -266,20 +278,36 @@ class Glider:
         )
 
     def check(self) -> None:
-        """Raise FDMDivergedError if the state is not finite or has left the envelope."""
+        """Raise FDMDivergedError if the state is not finite or has left the envelope.
+
+        One chained comparison on raw values (False for NaN too); the reason is worked out
+        only on failure, so the guard is cheap enough for the guidance rate.
+        """
+        alt_m = self._get_alt()
+        tas_fps = self._get_tas_fps()
+        rates = self._get_p() ** 2 + self._get_q() ** 2 + self._get_r() ** 2
+        if (
+            ALT_RANGE_M[0] <= alt_m <= ALT_RANGE_M[1]
+            and tas_fps <= _MAX_TAS_FPS
+            and rates <= _MAX_RATE_SQ
+            and math.isfinite(self._get_roll() + self._get_pitch())
+        ):
+            return
+        raise FDMDivergedError(self.name, self.time_s, self._divergence_reason())
+
+    def _divergence_reason(self) -> str:
         n = self._nodes
-        vals = [n[k].get() for k in ("alt_m", "tas_mps", "roll_rad", "pitch_rad")]
-        rates = [n[k].get_raw() for k in ("p_radps", "q_radps", "r_radps")]
-        t_s = self.time_s
-        if not all(math.isfinite(v) for v in (*vals, *rates)):
-            raise FDMDivergedError(self.name, t_s, "state is not finite")
-        alt_m, tas_mps = vals[0], vals[1]
-        if not ALT_RANGE_M[0] <= alt_m <= ALT_RANGE_M[1]:
-            raise FDMDivergedError(self.name, t_s, f"altitude {alt_m:.0f} m out of range")
-        if tas_mps > MAX_TAS_MPS:
-            raise FDMDivergedError(self.name, t_s, f"airspeed {tas_mps:.0f} m/s out of range")
-        if max(abs(r) for r in rates) > MAX_RATE_RADPS:
-            raise FDMDivergedError(self.name, t_s, "body rates out of range")
+        vals = {
+            k: n[k].get()
+            for k in ("alt_m", "tas_mps", "roll_rad", "pitch_rad", "p_radps", "q_radps", "r_radps")
+        }
+        if not all(math.isfinite(v) for v in vals.values()):
+            return "state is not finite"
+        if not ALT_RANGE_M[0] <= vals["alt_m"] <= ALT_RANGE_M[1]:
+            return f"altitude {vals['alt_m']:.0f} m out of range"
+        if vals["tas_mps"] > MAX_TAS_MPS:
+            return f"airspeed {vals['tas_mps']:.0f} m/s out of range"
+        return "body rates out of range"
 
     # ---- outputs -------------------------------------------------------------------------
     @property

@@ -1,13 +1,16 @@
-"""Keep JSBSim's C++ writes to stdout away from the user.
+"""Keep JSBSim's own output away from the user.
 
-JSBSim prints a banner when an FGFDMExec is built and parse errors when a model is loaded,
-on the process's file descriptor 1, whatever its debug level. Python's `sys.stdout` writes
-to the same descriptor, so silencing has to happen at the descriptor level:
+JSBSim prints a banner when an FGFDMExec is built, parse errors when a model loads and
+warnings while it runs, whatever its debug level. Its Python binding routes C++ `cout`
+through Python's `sys.stdout` object, and native code may also write to file descriptor 1,
+so silencing covers both levels:
 
-- `captured_native_output()` redirects fd 1 (and 2) to a temporary file around a block and
-  hands back what JSBSim wrote, so errors can quote it in one line;
-- `divert_native_stdout()` is for the CLI: it moves Python's stdout onto a duplicate of
-  the real terminal and points fd 1 at a log file for the whole command, at no per-step cost.
+- `captured_native_output()` swaps `sys.stdout`/`sys.stderr` for buffers and points fds 1
+  and 2 at a temporary file around a block, then hands back what was written, so an error
+  can quote JSBSim's reason in one line;
+- `divert_native_stdout()` is for the CLI: for the whole command `sys.stdout` and fd 1 go
+  to the null device (or a log), and the command writes its own output to `console()`, a
+  stream on the real terminal. It costs nothing per FDM step.
 """
 
 from __future__ import annotations
@@ -18,37 +21,32 @@ import os
 import sys
 import tempfile
 from collections.abc import Iterator
+from typing import TextIO
+
+_console: TextIO | None = None
 
 
 class NativeOutput:
-    """Text written by native code inside a `captured_native_output` block."""
+    """Text written by JSBSim inside a `captured_native_output` block."""
 
     def __init__(self) -> None:
         self.text = ""
 
-    def last_line(self) -> str:
-        """The last non-empty line, for one-line error messages."""
-        lines = [ln.strip() for ln in self.text.splitlines() if ln.strip()]
-        return lines[-1] if lines else ""
-
     def meaningful_lines(self) -> list[str]:
         """Lines that are not the start-up banner."""
         banner = ("JSBSim Flight Dynamics Model", "[JSBSim-ML", "JSBSim startup beginning")
-        out = []
-        for ln in self.text.splitlines():
-            s = ln.strip()
-            if s and not any(b in s for b in banner):
-                out.append(s)
-        return out
-
-
-_diverted = False
+        return [
+            s
+            for s in (ln.strip() for ln in self.text.splitlines())
+            if s and not any(b in s for b in banner)
+        ]
 
 
 @contextlib.contextmanager
 def captured_native_output() -> Iterator[NativeOutput]:
-    """Redirect fds 1 and 2 into a temporary file for the block; yields what was written."""
+    """Capture everything written to stdout/stderr (Python objects and fds) inside the block."""
     result = NativeOutput()
+    py_buf = io.StringIO()
     for stream in (sys.stdout, sys.stderr):
         with contextlib.suppress(Exception):
             stream.flush()
@@ -57,27 +55,35 @@ def captured_native_output() -> Iterator[NativeOutput]:
         try:
             os.dup2(tmp.fileno(), 1)
             os.dup2(tmp.fileno(), 2)
-            yield result
+            with contextlib.redirect_stdout(py_buf), contextlib.redirect_stderr(py_buf):
+                yield result
         finally:
             os.dup2(saved[0], 1)
             os.dup2(saved[1], 2)
             for fd in saved:
                 os.close(fd)
             tmp.seek(0)
-            result.text = tmp.read().decode("utf-8", errors="replace")
+            fd_text = tmp.read().decode("utf-8", errors="replace")
+            result.text = py_buf.getvalue() + fd_text
 
 
-def divert_native_stdout(log_path: str | None = None) -> None:
-    """Point fd 1 at `log_path` (default: the null device) and keep Python's stdout on the terminal."""
-    global _diverted
-    if _diverted:
-        return
+def divert_native_stdout(log_path: str | None = None) -> TextIO:
+    """Send stdout (object and fd 1) to `log_path` or the null device; return the console."""
+    global _console
+    if _console is not None:
+        return _console
     sys.stdout.flush()
-    real = os.dup(1)
-    target = os.open(log_path or os.devnull, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
-    os.dup2(target, 1)
-    os.close(target)
-    sys.stdout = io.TextIOWrapper(
-        os.fdopen(real, "wb", buffering=0), encoding="utf-8", line_buffering=True
+    real_fd = os.dup(1)
+    _console = io.TextIOWrapper(
+        os.fdopen(real_fd, "wb", buffering=0), encoding="utf-8", line_buffering=True
     )
-    _diverted = True
+    sink = os.open(log_path or os.devnull, os.O_WRONLY | os.O_CREAT | os.O_APPEND, 0o644)
+    os.dup2(sink, 1)
+    os.close(sink)
+    sys.stdout = open(log_path or os.devnull, "a", encoding="utf-8")  # noqa: SIM115
+    return _console
+
+
+def console() -> TextIO:
+    """Where user-facing output goes: the real stdout, also after `divert_native_stdout`."""
+    return _console if _console is not None else sys.stdout

@@ -1,0 +1,65 @@
+"""The `skysurf` command. User errors end in one line on stderr and exit code 2."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from dataclasses import asdict
+
+from skysurf import __version__
+from skysurf.errors import SkysurfError
+from skysurf.fdm.quiet import console, divert_native_stdout
+
+EXIT_USER_ERROR = 2
+
+
+def _say(text: str) -> None:
+    print(text, file=console())
+
+
+def _cmd_run(args: argparse.Namespace) -> int:
+    from skysurf.demo import format_rows, hands_off_demo
+
+    rows = hands_off_demo(args.aircraft, duration_s=args.duration_s)
+    if args.json:
+        _say(json.dumps([asdict(r) for r in rows]))
+        return 0
+    _say("Hands-off glide (controls at trim) through a fixed 3 m/s, 80 m Gedeon thermal")
+    _say(format_rows(rows))
+    best = max(rows, key=lambda r: r.vario_mps)
+    _say(f"best vario {best.vario_mps:+.2f} m/s at t={best.t_s:.0f} s (lift {best.lift_mps:.2f})")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(
+        prog="skysurf", description="Cooperative soaring gliders in JSBSim."
+    )
+    p.add_argument("--version", action="version", version=f"skysurf {__version__}")
+    sub = p.add_subparsers(dest="command", required=True)
+
+    run = sub.add_parser("run", help="fly the bundled default")
+    run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
+    run.add_argument("--duration-s", type=float, default=90.0, help=argparse.SUPPRESS)
+    run.add_argument("--json", action="store_true", help="print the rows as JSON")
+    run.set_defaults(func=_cmd_run)
+    return p
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    divert_native_stdout()
+    try:
+        return int(args.func(args) or 0)
+    except SkysurfError as exc:
+        print(f"skysurf: error: {exc}", file=sys.stderr)
+        return EXIT_USER_ERROR
+    except KeyboardInterrupt:
+        print("skysurf: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

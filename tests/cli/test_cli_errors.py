@@ -1,0 +1,63 @@
+"""Bad input through the CLI: one line naming the file, exit 2, no traceback, no JSBSim text."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+
+def run_cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "skysurf", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def _break_xml(folder):
+    p = folder / "phoenix2400.xml"
+    p.write_text(p.read_text().replace("</metrics>", "</metricz>"))
+
+
+def _drop_battery(folder):
+    p = folder / "phoenix2400.xml"
+    p.write_text(p.read_text().replace('<system file="battery"/>', ""))
+
+
+def _bad_engine(folder):
+    p = folder / "phoenix2400.xml"
+    p.write_text(p.read_text().replace('file="phoenix2400_motor"', 'file="no_such_motor"'))
+
+
+@pytest.mark.parametrize(
+    ("edit", "file_part", "words"),
+    [
+        (_break_xml, "phoenix2400.xml", "malformed XML at line"),
+        (_drop_battery, "phoenix2400.xml", "electrical/battery"),
+        (_bad_engine, "phoenix2400.xml", "could not load"),
+    ],
+)
+def test_broken_airframe_gives_one_clean_line(airframe_copy, edit, file_part, words):
+    folder = airframe_copy(edit=edit)
+    r = run_cli("run", "--aircraft", str(folder))
+    assert r.returncode == 2
+    assert r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "Traceback" not in r.stderr and "JSBSim Flight Dynamics" not in r.stderr
+    assert str(folder / file_part) in lines[0] and words in lines[0]
+
+
+def test_missing_airframe_folder(tmp_path):
+    r = run_cli("run", "--aircraft", str(tmp_path / "nowhere"))
+    assert r.returncode == 2
+    assert r.stdout == ""
+    assert r.stderr.strip() == f"skysurf: error: {tmp_path / 'nowhere'}: airframe folder not found"
+
+
+def test_run_prints_a_table_and_no_jsbsim_text():
+    r = run_cli("run", "--duration-s", "40")
+    assert r.returncode == 0, r.stderr
+    assert "JSBSim" not in r.stdout.replace("in JSBSim", "")
+    assert "alt_m" in r.stdout and "lift_mps" in r.stdout
+    assert r.stderr == ""
