@@ -19,8 +19,14 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_valida
 from skysurf.errors import AirframeError
 
 METADATA_FILE = "airframe.toml"
-REPO_AIRCRAFT_DIR = Path(__file__).resolve().parents[2] / "aircraft"
 DEFAULT_AIRFRAME = "phoenix2400"
+
+
+def bundled_aircraft_dir() -> Path:
+    """The folder of bundled airframes: skysurf/aircraft when installed, aircraft/ in a checkout."""
+    package = Path(__file__).resolve().parents[1]
+    installed = package / "aircraft"
+    return installed if installed.is_dir() else package.parent / "aircraft"
 
 
 class _Frozen(BaseModel):
@@ -103,7 +109,7 @@ class Airframe:
 
 def resolve_airframe(folder: str | Path | None = None) -> Airframe:
     """Check an airframe folder before JSBSim reads it; raise AirframeError naming the file."""
-    path = Path(folder) if folder is not None else REPO_AIRCRAFT_DIR / DEFAULT_AIRFRAME
+    path = Path(folder) if folder is not None else bundled_aircraft_dir() / DEFAULT_AIRFRAME
     if not path.exists():
         raise AirframeError(path, "airframe folder not found")
     if not path.is_dir():
