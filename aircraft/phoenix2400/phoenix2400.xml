@@ -116,7 +116,47 @@
     </engine>
   </propulsion>
 
-  <!-- Overridable defaults of the generic systems (another airframe sets its own). -->
+  <!-- This airframe's values of the generic systems' overridable constants. JSBSim keeps
+       the first value a property is given, so this block, read before the systems, wins
+       over the generic defaults in Systems/ap_*.xml and battery.xml. Another airframe
+       folder carries copies of the generic files and its own numbers here. -->
+  <system name="phoenix2400-settings">
+    <property value="50.0"> electrical/battery/capacity-wh </property>
+    <property value="11.1"> electrical/battery/volts </property>
+    <!-- autopilot limits -->
+    <property value="0.7854"> ap/bank-limit-rad </property>
+    <property value="0.349"> ap/pitch-max-rad </property>
+    <property value="-0.262"> ap/pitch-min-rad </property>
+    <property value="0.8"> ap/climb-throttle-norm </property>
+    <!-- autopilot gains (tuned in closed loop: skysurf step-response) -->
+    <property value="1.5"> ap/roll-kp </property>
+    <property value="0.3"> ap/roll-ki </property>
+    <property value="0.1"> ap/roll-kd </property>
+    <property value="1.2"> ap/heading-kp </property>
+    <property value="0.0"> ap/heading-ki </property>
+    <property value="0.0"> ap/heading-kd </property>
+    <property value="2.0"> ap/pitch-kp </property>
+    <property value="1.0"> ap/pitch-ki </property>
+    <property value="0.2"> ap/pitch-kd </property>
+    <property value="0.02"> ap/altitude-kp </property>
+    <property value="0.002"> ap/altitude-ki </property>
+    <property value="0.03"> ap/altitude-kd </property>
+    <property value="0.05"> ap/airspeed-pitch-kp </property>
+    <property value="0.02"> ap/airspeed-pitch-ki </property>
+    <property value="0.0"> ap/airspeed-pitch-kd </property>
+    <property value="0.2"> ap/airspeed-throttle-kp </property>
+    <property value="0.05"> ap/airspeed-throttle-ki </property>
+    <property value="1.0"> ap/yaw-beta-gain </property>
+    <property value="0.3"> ap/yaw-damper-gain </property>
+  </system>
+  <!-- Autopilot channels, in execution order: modes, outer loops, inner loops. -->
+  <system file="ap_modes"/>
+  <system file="ap_heading"/>
+  <system file="ap_altitude"/>
+  <system file="ap_airspeed"/>
+  <system file="ap_pitch"/>
+  <system file="ap_roll"/>
+  <system file="ap_yaw"/>
   <system file="battery"/>
 
   <flight_control name="phoenix2400-fcs">
@@ -323,6 +363,18 @@
           <value> 0.0304 </value>
           <property> aero/function/cl </property>
           <property> aero/function/cl </property>
+        </product>
+      </function>
+      <function name="aero/force/drag-profile-high-cl">
+        <description>[est] profile-drag rise at high CL, 0.04 (CL - 0.6)^2 above CL 0.6: the
+          edge of the laminar bucket of a thin section at Re ~ 1e5. Puts minimum sink at
+          CL ~ 1.0 (about 1.06 times the stall speed), as flown by gliders of this class.</description>
+        <product>
+          <property> aero/qbar-psf </property>
+          <property> metrics/Sw-sqft </property>
+          <value> 0.04 </value>
+          <max> <value> 0 </value> <difference> <property> aero/function/cl </property> <value> 0.6 </value> </difference> </max>
+          <max> <value> 0 </value> <difference> <property> aero/function/cl </property> <value> 0.6 </value> </difference> </max>
         </product>
       </function>
       <function name="aero/force/drag-stall">
