@@ -33,6 +33,38 @@ def _cmd_run(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_step_response(args: argparse.Namespace) -> int:
+    from skysurf.autopilot.steps import measure_step, plot_step
+
+    result = measure_step(args.channel, args.aircraft)
+    if args.plot:
+        plot_step(result, args.plot)
+    d = result.to_dict()
+    if args.json:
+        _say(json.dumps(d))
+        return 0
+    unit = "deg" if result.unit == "rad" else result.unit
+    scale = 57.29577951308232 if result.unit == "rad" else 1.0
+    _say(f"{args.channel} step of {result.step * scale:+.3g} {unit} (JSBSim closed loop)")
+    _say(f"  rise time      {d['rise_time_s']:7.2f} s")
+    _say(f"  settling time  {d['settling_time_s']:7.2f} s   (bound {d['settle_bound_s']:.0f} s)")
+    _say(f"  overshoot      {d['overshoot_pct']:7.1f} %   (bound {d['overshoot_bound_pct']:.0f} %)")
+    _say(f"  steady error   {d['steady_state_error_pct']:7.2f} % of the step")
+    _say(f"  at a limit     {', '.join(d['actuators_at_limit']) or 'none'}")
+    _say(
+        f"  {'ok' if d['ok'] else 'OUT OF BOUNDS'}" + (f"; plot: {args.plot}" if args.plot else "")
+    )
+    return 0
+
+
+def _cmd_polar(args: argparse.Namespace) -> int:
+    from skysurf.autopilot.polar import fly_polar
+
+    polar = fly_polar(args.aircraft)
+    _say(json.dumps(polar.to_dict()) if args.json else polar.format_table())
+    return 0
+
+
 def build_parser() -> argparse.ArgumentParser:
     p = argparse.ArgumentParser(
         prog="skysurf", description="Cooperative soaring gliders in JSBSim."
@@ -45,6 +77,20 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--duration-s", type=float, default=90.0, help=argparse.SUPPRESS)
     run.add_argument("--json", action="store_true", help="print the rows as JSON")
     run.set_defaults(func=_cmd_run)
+
+    pol = sub.add_parser("polar", help="fly the glide polar in JSBSim")
+    pol.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
+    pol.add_argument("--json", action="store_true", help="print JSON")
+    pol.set_defaults(func=_cmd_polar)
+
+    st = sub.add_parser("step-response", help="step one autopilot channel in closed loop")
+    st.add_argument(
+        "--channel", required=True, choices=["roll", "pitch", "heading", "altitude", "airspeed"]
+    )
+    st.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
+    st.add_argument("--json", action="store_true", help="print JSON")
+    st.add_argument("--plot", metavar="FILE", default=None, help="write a PNG of the response")
+    st.set_defaults(func=_cmd_step_response)
     return p
 
 

@@ -121,26 +121,21 @@
        over the generic defaults in Systems/ap_*.xml and battery.xml. Another airframe
        folder carries copies of the generic files and its own numbers here. -->
   <system name="phoenix2400-settings">
-    <property value="50.0"> electrical/battery/capacity-wh </property>
-    <property value="11.1"> electrical/battery/volts </property>
-    <!-- autopilot limits -->
-    <property value="0.7854"> ap/bank-limit-rad </property>
-    <property value="0.349"> ap/pitch-max-rad </property>
+    <!-- autopilot limits: bank, pitch-up and climb throttle come from airframe.toml -->
     <property value="-0.262"> ap/pitch-min-rad </property>
-    <property value="0.8"> ap/climb-throttle-norm </property>
     <!-- autopilot gains (tuned in closed loop: skysurf step-response) -->
-    <property value="1.5"> ap/roll-kp </property>
-    <property value="0.3"> ap/roll-ki </property>
+    <property value="6.0"> ap/roll-kp </property>
+    <property value="2.0"> ap/roll-ki </property>
     <property value="0.1"> ap/roll-kd </property>
-    <property value="1.2"> ap/heading-kp </property>
+    <property value="0.5"> ap/heading-kp </property>
     <property value="0.0"> ap/heading-ki </property>
     <property value="0.0"> ap/heading-kd </property>
-    <property value="2.0"> ap/pitch-kp </property>
-    <property value="1.0"> ap/pitch-ki </property>
-    <property value="0.2"> ap/pitch-kd </property>
-    <property value="0.02"> ap/altitude-kp </property>
-    <property value="0.002"> ap/altitude-ki </property>
-    <property value="0.03"> ap/altitude-kd </property>
+    <property value="8.0"> ap/pitch-kp </property>
+    <property value="8.0"> ap/pitch-ki </property>
+    <property value="1.0"> ap/pitch-kd </property>
+    <property value="0.04"> ap/altitude-kp </property>
+    <property value="0.001"> ap/altitude-ki </property>
+    <property value="0.02"> ap/altitude-kd </property>
     <property value="0.05"> ap/airspeed-pitch-kp </property>
     <property value="0.02"> ap/airspeed-pitch-ki </property>
     <property value="0.0"> ap/airspeed-pitch-kd </property>

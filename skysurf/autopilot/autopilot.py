@@ -64,8 +64,16 @@ class Autopilot:
         self.glider = glider
         every = (*MODE_PROPS, *SETPOINTS, *OUTPUTS, *(p for ps in GAINS.values() for p in ps))
         self._node = {p: glider.property_node(p) for p in every}  # checked to exist here
+        self.apply_limits()
         self.mode = FlightMode.OFF
         self.lateral = LateralMode.BANK
+
+    def apply_limits(self) -> None:
+        """Write the airframe metadata's limits into the XML channels (metadata wins)."""
+        meta = self.glider.metadata
+        self.glider.set("ap/bank-limit-rad", math.radians(meta.limits.bank_max_deg))
+        self.glider.set("ap/pitch-max-rad", math.radians(meta.limits.pitch_max_deg))
+        self.glider.set("ap/climb-throttle-norm", meta.motor.climb_throttle)
 
     def engage(
         self,
