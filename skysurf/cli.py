@@ -20,16 +20,20 @@ def _say(text: str) -> None:
 
 
 def _cmd_run(args: argparse.Namespace) -> int:
-    from skysurf.demo import format_rows, hands_off_demo
+    from skysurf.demo import format_rows, thermal_demo
 
-    rows = hands_off_demo(args.aircraft, duration_s=args.duration_s)
+    rows = thermal_demo(args.aircraft, duration_s=args.duration_s)
     if args.json:
         _say(json.dumps([asdict(r) for r in rows]))
         return 0
-    _say("Hands-off glide (controls at trim) through a fixed 3 m/s, 80 m Gedeon thermal")
+    _say("One glider on its JSBSim autopilot: glide to a fixed 3 m/s, 80 m Gedeon thermal,")
+    _say("circle in it at 30 deg bank, climb.")
     _say(format_rows(rows))
-    best = max(rows, key=lambda r: r.vario_mps)
-    _say(f"best vario {best.vario_mps:+.2f} m/s at t={best.t_s:.0f} s (lift {best.lift_mps:.2f})")
+    circling = [r for r in rows if r.phase == "circle"]
+    if len(circling) >= 2:
+        a, b = circling[0], circling[-1]
+        rate = (b.alt_m - a.alt_m) / (b.t_s - a.t_s)
+        _say(f"circled {b.t_s - a.t_s:.0f} s: {a.alt_m:.0f} m -> {b.alt_m:.0f} m ({rate:+.2f} m/s)")
     return 0
 
 
@@ -74,7 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
 
     run = sub.add_parser("run", help="fly the bundled default")
     run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
-    run.add_argument("--duration-s", type=float, default=90.0, help=argparse.SUPPRESS)
+    run.add_argument("--duration-s", type=float, default=180.0, help=argparse.SUPPRESS)
     run.add_argument("--json", action="store_true", help="print the rows as JSON")
     run.set_defaults(func=_cmd_run)
 

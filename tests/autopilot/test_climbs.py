@@ -37,7 +37,7 @@ def circle(field: ThermalField | None, seconds: float) -> tuple[Glider, FlightLo
 
 def test_circling_in_a_mature_thermal_climbs():
     th = mature_thermal(1, 0.0, 0.0, radius_m=80.0, core_mps=3.0, duration_s=200.0)
-    _, loop, states = circle(ThermalField([th]), 100)
+    _, _, states = circle(ThermalField([th]), 100)
     window = states[30:90]  # 60 s after 30 s of settling into the circle
     climb = (window[-1].alt_m - window[0].alt_m) / (window[-1].t_s - window[0].t_s)
     banks = [math.degrees(s.roll_rad) for s in window]

@@ -56,8 +56,18 @@ def test_missing_airframe_folder(tmp_path):
 
 
 def test_run_prints_a_table_and_no_jsbsim_text():
-    r = run_cli("run", "--duration-s", "40")
+    r = run_cli("run", "--duration-s", "120")
     assert r.returncode == 0, r.stderr
-    assert "JSBSim" not in r.stdout.replace("in JSBSim", "")
+    assert "JSBSim Flight Dynamics" not in r.stdout and "startup" not in r.stdout
     assert "alt_m" in r.stdout and "lift_mps" in r.stdout
     assert r.stderr == ""
+
+
+def test_demo_glides_to_the_thermal_circles_and_climbs():
+    from skysurf.demo import thermal_demo
+
+    rows = thermal_demo(duration_s=150.0)
+    circling = [r for r in rows if r.phase == "circle"]
+    assert rows[0].phase == "glide" and len(circling) > 10
+    assert 25.0 <= abs(circling[-1].bank_deg) <= 35.0
+    assert circling[-1].alt_m > circling[0].alt_m + 1.5 * (circling[-1].t_s - circling[0].t_s)
