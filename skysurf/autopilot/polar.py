@@ -19,7 +19,7 @@ not depend on what was flown before it.
 from __future__ import annotations
 
 import math
-from collections.abc import Iterable, Sequence
+from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass
 from pathlib import Path
 
@@ -277,4 +277,191 @@ def fly_glide(
         rho_kgpm3=float(rows[:, 8].mean()) * KG_M3_PER_SLUG_FT3,
         steady=not reasons,
         reason="; ".join(reasons),
+    )
+
+
+class _Flights:
+    """Every glide of one polar: same airframe, altitude and durations; each flown once."""
+
+    def __init__(self, airframe: Airframe, *, alt_m: float, settle_s: float, measure_s: float):
+        self.airframe = airframe
+        self.kw = {"alt_m": alt_m, "settle_s": settle_s, "measure_s": measure_s}
+        self.flown: dict[tuple[float, float], GlideSample] = {}
+
+    def __call__(self, airspeed_mps: float, bank_rad: float = 0.0) -> GlideSample:
+        key = (round(airspeed_mps, 6), round(bank_rad, 6))
+        if key not in self.flown:
+            self.flown[key] = fly_glide(self.airframe, airspeed_mps, bank_rad=bank_rad, **self.kw)
+        return self.flown[key]
+
+    def samples(self, bank_rad: float) -> tuple[GlideSample, ...]:
+        key = round(bank_rad, 6)
+        return tuple(s for (_, b), s in sorted(self.flown.items()) if b == key)
+
+
+def _stall(fly: _Flights, lowest_steady: float) -> tuple[GlideSample, float]:
+    """Bisect the commanded speed between the lowest steady glide and an unsteady one below.
+
+    Returns the lowest steady glide found and the final bracket width. Below the stall the
+    glide is not steady (it departs, or cannot hold the commanded speed); above it, it is.
+    """
+    hi = lowest_steady
+    lo = max(STALL_SEARCH_FLOOR_MPS, hi - 1.0)
+    below = [s.commanded_mps for s in fly.samples(0.0) if not s.steady and s.commanded_mps < hi]
+    if below:
+        lo = max(below)
+    while fly(lo).steady:  # the sweep started above the stall: step down until it fails
+        hi = lo
+        if lo <= STALL_SEARCH_FLOOR_MPS:
+            raise AirframeError(
+                fly.airframe.model_xml,
+                f"steady glide even at {lo:.1f} m/s: no stall found above the search floor",
+            )
+        lo = max(STALL_SEARCH_FLOOR_MPS, lo - 0.5)
+    while hi - lo > STALL_RESOLUTION_MPS:
+        mid = 0.5 * (lo + hi)
+        if fly(mid).steady:
+            hi = mid
+        else:
+            lo = mid
+    return fly(hi), hi - lo
+
+
+def _extreme(
+    samples: Sequence[GlideSample], value: Callable[[GlideSample], float], sign: float
+) -> tuple[float, float, int, int]:
+    """The extreme of sign*value over steady samples (by airspeed), refined by a parabola.
+
+    Returns (airspeed, value, index of the best sample, number of steady samples). The fit
+    uses the best sample and up to FIT_HALF_POINTS steady neighbours each side; its vertex
+    is taken only if the parabola curves the right way and the vertex lies inside the
+    fitted points, otherwise the best sample itself.
+    """
+    pts = sorted((s.airspeed_mps, value(s)) for s in samples if s.steady)
+    if len(pts) < 3:
+        raise ValueError("fewer than three steady glides to fit")
+    v = np.array([p[0] for p in pts])
+    y = np.array([p[1] for p in pts])
+    i = int(np.argmax(sign * y))
+    j0, j1 = max(0, i - FIT_HALF_POINTS), min(len(v), i + FIT_HALF_POINTS + 1)
+    best_v, best_y = float(v[i]), float(y[i])
+    if j1 - j0 >= 3:
+        x0 = v[i]
+        a, b, c = np.polyfit(v[j0:j1] - x0, y[j0:j1], 2)
+        if sign * a < 0.0:
+            xv = -b / (2.0 * a)
+            if v[j0] <= x0 + xv <= v[j1 - 1]:
+                best_v, best_y = float(x0 + xv), float(c - b * b / (4.0 * a))
+    return best_v, best_y, i, len(v)
+
+
+def _refine(
+    fly: _Flights,
+    centre_mps: float,
+    value: Callable[[GlideSample], float],
+    sign: float,
+    *,
+    bank_rad: float = 0.0,
+    floor_mps: float = 0.0,
+) -> tuple[float, float]:
+    """Fly a fine grid around `centre_mps` and return the refined extreme (speed, value).
+
+    The grid is extended upward while the best steady glide is its fastest one; its lower
+    end never goes below `floor_mps` (the stall), where a best point at the edge is a true
+    boundary optimum.
+    """
+    n = round(FINE_HALF_WIDTH_MPS / FINE_STEP_MPS)
+    ks = range(-n, n + 1)
+    top = centre_mps + n * FINE_STEP_MPS
+    for _ in range(6):
+        for k in ks:
+            v = centre_mps + k * FINE_STEP_MPS
+            if v >= floor_mps:
+                fly(v, bank_rad)
+        near = [
+            s
+            for s in fly.samples(bank_rad)
+            if centre_mps - (n + 0.5) * FINE_STEP_MPS <= s.commanded_mps <= top + 1e-9
+        ]
+        best_v, best_y, i, count = _extreme(near, value, sign)
+        if i < count - 1:
+            return best_v, best_y
+        ks = range(n + 1, n + 4)  # the optimum is at the top of the grid: go further up
+        n += 3
+        top = centre_mps + n * FINE_STEP_MPS
+    return best_v, best_y
+
+
+def fly_polar(
+    aircraft: Airframe | str | Path | None = None,
+    *,
+    speeds_mps: Sequence[float] | None = None,
+    alt_m: float = START_ALT_M,
+    settle_s: float = SETTLE_S,
+    measure_s: float = MEASURE_S,
+    circling_bank_rad: float = CIRCLING_BANK_RAD,
+) -> Polar:
+    """Fly an airframe's glide polar in JSBSim (default: the bundled Phoenix 2400).
+
+    1. straight glides at `speeds_mps` (default 6-16 m/s every 1 m/s);
+    2. the stall: bisection on the commanded speed down to STALL_RESOLUTION_MPS;
+    3. minimum sink and best L/D: fine glides (FINE_STEP_MPS apart) around the coarse
+       optimum, refined by a parabola through the points around it;
+    4. circling sink at `circling_bank_rad`: glides from the straight min-sink speed times
+       sqrt(1/cos(bank)) upward, minimum refined the same way.
+    """
+    af = _airframe(aircraft)
+    speeds = DEFAULT_SPEEDS_MPS if speeds_mps is None else tuple(float(v) for v in speeds_mps)
+    if not speeds or min(speeds) <= 0.0:
+        raise ValueError("speeds_mps must hold positive airspeeds")
+    fly = _Flights(af, alt_m=alt_m, settle_s=settle_s, measure_s=measure_s)
+    for v in speeds:
+        fly(v)
+    steady = [s for s in fly.samples(0.0) if s.steady]
+    if len(steady) < 3:
+        raise AirframeError(
+            af.model_xml,
+            f"only {len(steady)} steady glides between {min(speeds):.1f} and "
+            f"{max(speeds):.1f} m/s; the polar needs at least three",
+        )
+
+    stall, stall_res = _stall(fly, min(s.commanded_mps for s in steady))
+    floor = stall.commanded_mps
+
+    def sink(s: GlideSample) -> float:
+        return s.sink_mps
+
+    def ld(s: GlideSample) -> float:
+        return s.ld
+
+    coarse = [s for s in fly.samples(0.0) if s.steady]
+    centre = min(coarse, key=sink).commanded_mps
+    min_sink_v, min_sink = _refine(fly, centre, sink, -1.0, floor_mps=floor)
+    centre = max(coarse, key=ld).commanded_mps
+    best_v, best_ld = _refine(fly, centre, ld, +1.0, floor_mps=floor)
+
+    # Circling: the stall and the min-sink speed rise by sqrt(load factor) = sqrt(1/cos).
+    scale = math.sqrt(1.0 / math.cos(circling_bank_rad))
+    centre = min_sink_v * scale
+    circ_v, circ_sink = _refine(
+        fly, centre, sink, -1.0, bank_rad=circling_bank_rad, floor_mps=floor * scale
+    )
+
+    return Polar(
+        aircraft=af.name,
+        start_alt_m=float(alt_m),
+        settle_s=float(settle_s),
+        measure_s=float(measure_s),
+        fdm_hz=FDM_HZ,
+        samples=fly.samples(0.0),
+        circling_samples=fly.samples(circling_bank_rad),
+        stall_mps=stall.airspeed_mps,
+        stall_resolution_mps=stall_res,
+        min_sink_mps=min_sink,
+        min_sink_speed_mps=min_sink_v,
+        best_ld=best_ld,
+        best_glide_speed_mps=best_v,
+        circling_bank_rad=float(circling_bank_rad),
+        circling_sink_mps=circ_sink,
+        circling_speed_mps=circ_v,
     )

@@ -71,3 +71,14 @@ def test_powered_climb_rate_and_energy_per_metre():
     assert used_wh == pytest.approx(energy_j / 3600.0, rel=0.01)
     assert abs(math.degrees(s1.roll_rad)) < 3.0  # the roll channel holds the prop torque
     assert np.isclose(s1.tas_mps, CLIMB_MPS, atol=0.3)  # the speed hold is not on a limit
+
+
+def test_still_air_circling_sink_matches_the_polar():
+    """Circling at the same 30 deg bank in still air sinks within 15 % of the polar's figure."""
+    from skysurf.autopilot.polar import fly_polar
+
+    polar = fly_polar()
+    _, _, states = circle(None, 100)
+    window = states[30:90]
+    sink = -(window[-1].alt_m - window[0].alt_m) / (window[-1].t_s - window[0].t_s)
+    assert sink == pytest.approx(polar.circling_sink_mps, rel=0.15)
