@@ -82,3 +82,13 @@ def test_still_air_circling_sink_matches_the_polar():
     window = states[30:90]
     sink = -(window[-1].alt_m - window[0].alt_m) / (window[-1].t_s - window[0].t_s)
     assert sink == pytest.approx(polar.circling_sink_mps, rel=0.15)
+
+
+def test_stall_protection_keeps_a_too_slow_command_out_of_deep_stall():
+    """An airspeed command below the stall pins alpha near CLmax instead of a deep stall."""
+    from skysurf.autopilot.polar import fly_glide
+
+    sample = fly_glide(None, 6.0)
+    assert math.degrees(sample.alpha_rad) < 11.0  # the deep stall sat at 27 deg
+    assert sample.sink_mps < 0.7  # the deep stall sank at 2.9 m/s
+    assert sample.airspeed_mps < 7.2

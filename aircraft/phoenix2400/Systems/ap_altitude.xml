@@ -9,7 +9,9 @@
     ap/altitude-m, ap/climb-rate-mps, ap/altitude-active   from ap_modes.xml
   Overridable constants:
     ap/altitude-kp [rad/m], ap/altitude-ki [rad/(m s)], ap/altitude-kd [rad s/m]
-    ap/pitch-max-rad, ap/pitch-min-rad    pitch command limits [rad]
+    ap/altitude-pitch-limit-rad  pitch authority of the altitude hold, +- [rad]: level
+                                 flight needs far less than a powered climb's pitch-up
+    ap/pitch-max-rad, ap/pitch-min-rad    overall pitch command limits [rad]
   Outputs:
     ap/altitude-error-m       setpoint minus altitude [m]
     ap/altitude-pitch-cmd-rad pitch command for the pitch channel [rad]
@@ -21,6 +23,7 @@
   <property value="0.02"> ap/altitude-kp </property>
   <property value="0.002"> ap/altitude-ki </property>
   <property value="0.03"> ap/altitude-kd </property>
+  <property value="0.175"> ap/altitude-pitch-limit-rad </property>
   <property value="0.349"> ap/pitch-max-rad </property>
   <property value="-0.262"> ap/pitch-min-rad </property>
 
@@ -35,9 +38,9 @@
         <ifthen>
           <gt> <property> ap/altitude-active </property> <value> 0.5 </value> </gt>
           <or>
-            <and> <ge> <property> ap/altitude-pitch-cmd-rad </property> <property> ap/pitch-max-rad </property> </ge>
+            <and> <ge> <property> ap/altitude-pitch-cmd-rad </property> <property> ap/altitude-pitch-limit-rad </property> </ge>
                   <gt> <property> ap/altitude-error-m </property> <value> 0 </value> </gt> </and>
-            <and> <le> <property> ap/altitude-pitch-cmd-rad </property> <property> ap/pitch-min-rad </property> </le>
+            <and> <le> <property> ap/altitude-pitch-cmd-rad </property> <product> <value> -1 </value> <property> ap/altitude-pitch-limit-rad </property> </product> </le>
                   <lt> <property> ap/altitude-error-m </property> <value> 0 </value> </lt> </and>
           </or>
           <value> -1 </value>
@@ -55,7 +58,7 @@
       <kd> ap/altitude-kd </kd>
       <pvdot> ap/altitude-rate-neg </pvdot>
       <trigger> ap/altitude-trigger </trigger>
-      <clipto> <min> ap/pitch-min-rad </min> <max> ap/pitch-max-rad </max> </clipto>
+      <clipto> <min> -ap/altitude-pitch-limit-rad </min> <max> ap/altitude-pitch-limit-rad </max> </clipto>
       <output> ap/altitude-pitch-cmd-rad </output>
     </pid>
   </channel>

@@ -12,11 +12,16 @@
   Overridable constants:
     ap/pitch-kp [1/rad], ap/pitch-ki [1/(rad s)], ap/pitch-kd [s/rad]
     ap/elevator-limit-norm    elevator authority the autopilot may use [0-1]
+    ap/alpha-limit-rad        stall protection: angle of attack above which the elevator
+                              is pushed nose down [rad]
+    ap/alpha-protection-gain  nose-down elevator per radian above the limit [1/rad]
   Outputs:
     ap/pitch-cmd-rad          the selected pitch command, within the pitch limits [rad]
     ap/pitch-error-rad        command minus pitch [rad]
     ap/elevator-cmd-norm      elevator to the flight-control system (+ = nose down) [-1, 1]
-  The PID output is a nose-up command; the elevator is its negative. The derivative acts
+  The PID output is a nose-up command; the elevator is its negative, plus the stall
+  protection's nose-down term (it keeps an airspeed command below the stall from pulling
+  the wing into a deep stall, and recovers one). The derivative acts
   on the measured pitch rate. Anti-windup: hold at a limit while the error pushes into
   it; reset while the autopilot is off.
 -->
@@ -26,6 +31,8 @@
   <property value="1.0"> ap/pitch-ki </property>
   <property value="0.2"> ap/pitch-kd </property>
   <property value="1.0"> ap/elevator-limit-norm </property>
+  <property value="0.16"> ap/alpha-limit-rad </property>
+  <property value="40.0"> ap/alpha-protection-gain </property>
 
   <channel name="pitch-hold">
     <switch name="ap/pitch-select">
@@ -68,9 +75,24 @@
       <clipto> <min> -ap/elevator-limit-norm </min> <max> ap/elevator-limit-norm </max> </clipto>
       <output> ap/pitch-pid-out </output>
     </pid>
+    <fcs_function name="ap/alpha-protection">
+      <function>
+        <product>
+          <property> ap/alpha-protection-gain </property>
+          <max> <value> 0 </value>
+                <difference> <property> aero/alpha-rad </property> <property> ap/alpha-limit-rad </property> </difference> </max>
+        </product>
+      </function>
+      <output> ap/alpha-protection-norm </output>
+    </fcs_function>
     <fcs_function name="ap/elevator-out">
-      <function> <product> <value> -1 </value> <property> ap/pitch-pid-out </property>
-                           <property> ap/pitch-active </property> </product> </function>
+      <function>
+        <product>
+          <property> ap/pitch-active </property>
+          <difference> <property> ap/alpha-protection-norm </property> <property> ap/pitch-pid-out </property> </difference>
+        </product>
+      </function>
+      <clipto> <min> -1 </min> <max> 1 </max> </clipto>
       <output> ap/elevator-cmd-norm </output>
     </fcs_function>
   </channel>
