@@ -71,3 +71,32 @@ def test_demo_glides_to_the_thermal_circles_and_climbs():
     assert rows[0].phase == "glide" and len(circling) > 10
     assert 25.0 <= abs(circling[-1].bank_deg) <= 35.0
     assert circling[-1].alt_m > circling[0].alt_m + 1.5 * (circling[-1].t_s - circling[0].t_s)
+
+
+def test_renamed_airframe_copy_flies_through_the_cli(airframe_copy):
+    folder = airframe_copy("mycopy2400")
+    r = run_cli("run", "--aircraft", str(folder), "--duration-s", "60")
+    assert r.returncode == 0, r.stderr
+    assert "glide" in r.stdout
+
+
+def test_heavier_copy_polar_through_the_cli(airframe_copy):
+    """+20 % mass through --aircraft: stall and min-sink speeds rise by sqrt(1.2) within 5 %."""
+    import json
+    import math
+
+    def heavier(folder):
+        p = folder / "heavy2400.xml"
+        p.write_text(
+            p.read_text().replace(
+                '<emptywt unit="KG"> 1.35 </emptywt>', '<emptywt unit="KG"> 1.62 </emptywt>'
+            )
+        )
+
+    base = json.loads(run_cli("polar", "--json").stdout)
+    heavy_dir = airframe_copy("heavy2400", edit=heavier)
+    r = run_cli("polar", "--aircraft", str(heavy_dir), "--json")
+    assert r.returncode == 0, r.stderr
+    heavy = json.loads(r.stdout)
+    for key in ("stall_mps", "min_sink_speed_mps"):
+        assert heavy[key] / base[key] / math.sqrt(1.2) == pytest.approx(1.0, abs=0.05)
