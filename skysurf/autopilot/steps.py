@@ -126,7 +126,6 @@ def _signal(glider: Glider, key: str) -> float:
 
 def _apply_step(glider: Glider, ap: Autopilot, spec: StepSpec) -> float:
     """Command the step; returns the new commanded value."""
-    s = glider.state()
     if spec.channel == "roll":
         target = spec.step
         ap.command(Setpoints(bank_rad=target))
@@ -142,7 +141,6 @@ def _apply_step(glider: Glider, ap: Autopilot, spec: StepSpec) -> float:
     else:
         target = spec.airspeed_mps + spec.step
         ap.command(Setpoints(airspeed_mps=target))
-    del s
     return target
 
 

@@ -147,6 +147,7 @@ class Glider:
     # ---- loading -------------------------------------------------------------------------
     def _load(self):
         af = self.airframe
+        exc_line = "JSBSim could not load it"
         with captured_native_output() as out:
             try:
                 fdm = jsbsim.FGFDMExec(str(af.folder.parent))
@@ -161,10 +162,10 @@ class Glider:
             except Exception as exc:  # JSBSim's BaseError family and friends
                 ok = False
                 err = str(exc).strip().splitlines()
-                first = err[-1].strip() if err else type(exc).__name__
+                exc_line = err[-1].strip() if err else type(exc).__name__
         if not ok:
             lines = out.meaningful_lines()
-            detail = lines[-1] if lines else locals().get("first", "JSBSim could not load it")
+            detail = lines[-1] if lines else exc_line
             raise AirframeError(af.model_xml, f"JSBSim could not load the model: {detail}")
         return fdm
 
