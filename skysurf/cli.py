@@ -19,7 +19,94 @@ def _say(text: str) -> None:
     print(text, file=console())
 
 
+def _load(args: argparse.Namespace):
+    """The scenario named on the command line (or the bundled default) with overrides."""
+    from pathlib import Path
+
+    from skysurf.config.loader import default_scenario, load_scenario, scenario_with
+
+    if args.scenario:
+        path = Path(args.scenario)
+        scenario = load_scenario(path)
+    else:
+        path = None
+        scenario = default_scenario()
+    overrides = {}
+    for key, attr in (
+        ("gliders", "gliders"),
+        ("strategy", "strategy"),
+        ("seed", "seed"),
+        ("duration_h", "duration_h"),
+        ("aircraft", "aircraft"),
+    ):
+        value = getattr(args, attr, None)
+        if value is not None:
+            overrides[key] = value
+    if overrides:
+        scenario = scenario_with(scenario, source=path or "<default>", **overrides)
+    return scenario, path
+
+
 def _cmd_run(args: argparse.Namespace) -> int:
+    import sys as _sys
+    from datetime import UTC, datetime
+    from pathlib import Path
+
+    from skysurf.config.loader import dump_scenario
+    from skysurf.sim.mission import Mission
+    from skysurf.sim.run import free_run_dir, summary_table, write_run
+
+    scenario, path = _load(args)
+    started = datetime.now(UTC)
+    mission = Mission(scenario, path)
+    out = (
+        Path(args.out)
+        if args.out
+        else free_run_dir(
+            Path("runs") / f"{scenario.name}_{scenario.strategy}_g{scenario.gliders.count}"
+            f"_s{scenario.seed}"
+        )
+    )
+    duration = mission.duration_s
+    bar = None
+    show = scenario.output.progress and not args.quiet and _sys.stderr.isatty()
+    if show and duration > 120.0:
+        from tqdm import tqdm
+
+        bar = tqdm(
+            total=round(duration),
+            unit="sim-s",
+            desc=scenario.name,
+            file=_sys.stderr,
+            leave=False,
+            mininterval=0.5,
+        )
+    last = [0.0]
+
+    def progress(t_s: float) -> None:
+        if bar is not None and t_s - last[0] >= 10.0:
+            bar.update(round(t_s - last[0]))
+            last[0] = t_s
+
+    result = mission.run(progress)
+    if bar is not None:
+        bar.close()
+    write_run(mission, result, out, dump_scenario(scenario), started)
+    _say(summary_table(result.summary))
+    _say(f"run folder: {out}")
+    return 0
+
+
+def _cmd_validate(args: argparse.Namespace) -> int:
+    scenario, _ = _load(args)
+    _say(
+        f"{args.scenario}: ok ({scenario.name}: {scenario.gliders.count} gliders, "
+        f"{scenario.duration_h:g} h, strategy {scenario.strategy}, seed {scenario.seed})"
+    )
+    return 0
+
+
+def _cmd_demo(args: argparse.Namespace) -> int:
     from skysurf.demo import format_rows, thermal_demo
 
     rows = thermal_demo(args.aircraft, duration_s=args.duration_s)
@@ -76,11 +163,26 @@ def build_parser() -> argparse.ArgumentParser:
     p.add_argument("--version", action="version", version=f"skysurf {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
 
-    run = sub.add_parser("run", help="fly the bundled default")
+    run = sub.add_parser("run", help="fly a scenario (default: the paper area, 4 gliders, 1 h)")
+    run.add_argument("scenario", nargs="?", default=None, help="scenario TOML file")
+    run.add_argument("--gliders", type=int, default=None, help="number of gliders")
+    run.add_argument("--strategy", default=None, help="strategy name")
+    run.add_argument("--seed", type=int, default=None, help="scenario seed")
+    run.add_argument("--duration-h", type=float, default=None, help="mission length in hours")
     run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
-    run.add_argument("--duration-s", type=float, default=180.0, help=argparse.SUPPRESS)
-    run.add_argument("--json", action="store_true", help="print the rows as JSON")
+    run.add_argument("--out", metavar="DIR", default=None, help="run folder")
+    run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.set_defaults(func=_cmd_run)
+
+    val = sub.add_parser("validate", help="check a scenario file without flying it")
+    val.add_argument("scenario", help="scenario TOML file")
+    val.set_defaults(func=_cmd_validate)
+
+    demo = sub.add_parser("demo", help="one glider on its autopilot: glide, circle, climb")
+    demo.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
+    demo.add_argument("--duration-s", type=float, default=180.0, help="simulated seconds")
+    demo.add_argument("--json", action="store_true", help="print the rows as JSON")
+    demo.set_defaults(func=_cmd_demo)
 
     pol = sub.add_parser("polar", help="fly the glide polar in JSBSim")
     pol.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")

@@ -96,5 +96,10 @@ class FlightLoop:
         return np.column_stack([self._xs, self._ys, self._zs])
 
     def retire(self, index: int, reason: FDMDivergedError) -> None:
+        """Stop stepping a glider whose FDM diverged and keep the reason."""
         self.active[index] = False
         self.diverged[index] = reason
+
+    def retire_quietly(self, index: int) -> None:
+        """Stop stepping a glider that ended its mission (e.g. at its battery reserve)."""
+        self.active[index] = False

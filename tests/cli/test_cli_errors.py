@@ -39,7 +39,7 @@ def _bad_engine(folder):
 )
 def test_broken_airframe_gives_one_clean_line(airframe_copy, edit, file_part, words):
     folder = airframe_copy(edit=edit)
-    r = run_cli("run", "--aircraft", str(folder))
+    r = run_cli("demo", "--aircraft", str(folder))
     assert r.returncode == 2
     assert r.stdout == ""
     lines = r.stderr.strip().splitlines()
@@ -49,14 +49,14 @@ def test_broken_airframe_gives_one_clean_line(airframe_copy, edit, file_part, wo
 
 
 def test_missing_airframe_folder(tmp_path):
-    r = run_cli("run", "--aircraft", str(tmp_path / "nowhere"))
+    r = run_cli("demo", "--aircraft", str(tmp_path / "nowhere"))
     assert r.returncode == 2
     assert r.stdout == ""
     assert r.stderr.strip() == f"skysurf: error: {tmp_path / 'nowhere'}: airframe folder not found"
 
 
 def test_run_prints_a_table_and_no_jsbsim_text():
-    r = run_cli("run", "--duration-s", "120")
+    r = run_cli("demo", "--duration-s", "120")
     assert r.returncode == 0, r.stderr
     assert "JSBSim Flight Dynamics" not in r.stdout and "startup" not in r.stdout
     assert "alt_m" in r.stdout and "lift_mps" in r.stdout
@@ -75,7 +75,7 @@ def test_demo_glides_to_the_thermal_circles_and_climbs():
 
 def test_renamed_airframe_copy_flies_through_the_cli(airframe_copy):
     folder = airframe_copy("mycopy2400")
-    r = run_cli("run", "--aircraft", str(folder), "--duration-s", "60")
+    r = run_cli("demo", "--aircraft", str(folder), "--duration-s", "60")
     assert r.returncode == 0, r.stderr
     assert "glide" in r.stdout
 

@@ -1,0 +1,436 @@
+"""One glider's brain: the soaring state machine, its maps, its route, and guidance.
+
+The pilot knows only its own FDM state (`GliderState`), its variometer (computed here from
+that state), what its camera saw and, later, messages. Two entry points, called by sim/:
+`guidance(state)` at `guidance_hz` returns an autopilot `Command`; `decide(state, camera)`
+at the decision rate applies the transition rules of `skysurf.agent.rules` and logs every
+transition with its reason.
+"""
+
+from __future__ import annotations
+
+import math
+from collections import deque
+from dataclasses import dataclass, field
+
+import numpy as np
+from shapely.geometry import Point, Polygon
+
+from skysurf.agent.rules import Situation, Thresholds, next_state
+from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
+from skysurf.autopilot.autopilot import Setpoints
+from skysurf.autopilot.modes import FlightMode, LateralMode
+from skysurf.fdm.glider import GliderState
+from skysurf.guidance.centring import CentringLaw, circling_radius_m
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.guidance.waypoints import Route, bearing_rad, distance_m
+from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
+from skysurf.maps.lift import LiftMap
+from skysurf.planning.coverage import (
+    expand_sweep_waypoints,
+    exploration_waypoints,
+    swath_width_m,
+    sweep_waypoints,
+)
+from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
+
+TASK_CYCLE = (Task.SWEEP, Task.EXPLORE_GLOBAL, Task.EXPAND_SWEEP, Task.EXPLORE_GLOBAL)
+
+
+@dataclass(frozen=True)
+class PilotConfig:
+    """Everything the pilot is told before the mission (SI)."""
+
+    thresholds: Thresholds = field(default_factory=Thresholds)
+    guidance_hz: int = 10
+    uses_maps: bool = True  # False: the zero-knowledge baseline
+    circle_bank_rad: float = math.radians(30.0)
+    climb_airspeed_mps: float = 11.0
+    macready_mps: float = 0.5
+    c_max_s: float = 600.0
+    lift_threshold_mps: float = 0.3
+    lift_window_s: float = 2.0
+    camera_fov_deg: float = 60.0
+    q_u_m: float = 1000.0
+    grid_cell_m: float = 200.0
+    thermal_radius_guess_m: float = 75.0
+    searching_radius_m: float = 150.0
+    roi_margin_m: float = 0.0
+    roi_safe_margin_m: float = 200.0
+    explore_points: int = 6
+
+
+@dataclass(frozen=True)
+class Command:
+    """What guidance asks of the autopilot this tick."""
+
+    mode: FlightMode
+    lateral: LateralMode
+    setpoints: Setpoints
+
+
+@dataclass
+class _Orbit:
+    """Book-keeping of a circling state: heading turned, climb and lift samples."""
+
+    start_t_s: float
+    start_alt_m: float
+    last_heading_rad: float
+    centre_xy: tuple[float, float]
+    turned_rad: float = 0.0
+    samples: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, netto
+
+    @property
+    def complete(self) -> bool:
+        return abs(self.turned_rad) >= 2.0 * math.pi
+
+
+class Pilot:
+    """The soaring state machine and guidance of one glider."""
+
+    def __init__(
+        self,
+        glider_id: int,
+        config: PilotConfig,
+        polar: PolarModel,
+        region: Polygon,
+        rng: np.random.Generator,
+        *,
+        area: Polygon | None = None,
+        task_offset: int = 0,
+        sweep_direction: int = 1,
+        turn_direction: int = 1,
+    ):
+        self.id = glider_id
+        self.cfg = config
+        self.polar = polar
+        self.region = region
+        self.area = area or region
+        self.rng = rng
+        self.turn_direction = 1 if turn_direction >= 0 else -1
+        self.sweep_direction = sweep_direction
+        self._task_index = task_offset % len(TASK_CYCLE)
+        self.task = TASK_CYCLE[self._task_index]
+        self.state = SoarState.FOLLOW_COVERAGE
+        self.resume_state = SoarState.FOLLOW_COVERAGE
+        self.state_since_s = 0.0
+        self.transitions: list[Transition] = []
+        self.route = Route()
+        self.centring = CentringLaw()
+        self.vario = TotalEnergyVario(sample_hz=config.guidance_hz)
+        self.detector = LiftDetector(config.lift_threshold_mps, config.lift_window_s)
+        minx, miny, maxx, maxy = region.bounds
+        self.grid = Grid((minx, miny, maxx, maxy), config.grid_cell_m)
+        self.lift_map = LiftMap()
+        self.lift_prob = LiftProbabilityGrid(self.grid)
+        self.mission_map = MissionMap(self.grid)
+        self._area_mask = self.grid.mask_inside(self.area)
+        self._alt_history: deque[float] = deque(maxlen=int(config.thresholds.weak_window_s) + 1)
+        self._orbit: _Orbit | None = None
+        self._lift_onset = False
+        self._netto_mps = 0.0
+        self._e_ddot = 0.0
+        self._target_feature: int | None = None
+        self._core_radius_m = config.thermal_radius_guess_m
+        self._last_w_c: float | None = None
+        self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
+
+    # ---- the route ---------------------------------------------------------------------
+    def _new_route(self, s: GliderState) -> None:
+        pos = (s.x_m, s.y_m)
+        if self.task is Task.SWEEP:
+            pts = sweep_waypoints(
+                self.area, self.swath_m, direction=self.sweep_direction, start_xy=pos
+            )
+        elif self.task is Task.EXPAND_SWEEP:
+            pts = expand_sweep_waypoints(
+                self.area,
+                self.swath_m,
+                heading_rad=s.heading_rad,
+                position_xy=pos,
+                direction=self.sweep_direction,
+            )
+        else:
+            prio = self._priority()
+            mode = "local" if self.task is Task.EXPLORE_LOCAL else "global"
+            pts = exploration_waypoints(
+                prio,
+                self.grid.centres_xy(),
+                self._area_mask,
+                self.cfg.explore_points,
+                self.rng,
+                mode=mode,
+                position_xy=pos,
+                q_u_m=self.cfg.q_u_m,
+                min_separation_m=2 * self.swath_m,
+            )
+        self.route = Route.of(pts)
+
+    def _priority(self) -> np.ndarray:
+        t = self._t_s
+        if not self.cfg.uses_maps:
+            return np.ones(self.grid.shape)
+        return priority_map(
+            self.lift_prob.probability(t),
+            self.mission_map.target_likelihood(t),
+            self.mission_map.idleness_s(t),
+        )
+
+    def _next_task(self, s: GliderState) -> None:
+        self._task_index = (self._task_index + 1) % len(TASK_CYCLE)
+        self.task = TASK_CYCLE[self._task_index]
+        self._new_route(s)
+
+    def _navigation_state(self) -> SoarState:
+        explore = self.task in (Task.EXPLORE_GLOBAL, Task.EXPLORE_LOCAL)
+        return SoarState.EXPLORE if explore else SoarState.FOLLOW_COVERAGE
+
+    # ---- guidance (guidance_hz) --------------------------------------------------------
+    _t_s = 0.0
+
+    def guidance(self, s: GliderState) -> Command:
+        """Sense (vario), track the orbit, and return the autopilot command for this tick."""
+        self._t_s = s.t_s
+        reading = self.vario.update(s.t_s, s.tas_mps, s.alt_m)
+        e_dot, self._e_ddot = reading.e_dot_mps, reading.e_ddot_mps2
+        expected_sink = self.polar.sink_mps_at(s.tas_mps, s.roll_rad)
+        lift = self.detector.update(s.t_s, e_dot + expected_sink)
+        self._netto_mps = lift.netto_mps
+        self._lift_onset = self._lift_onset or lift.onset
+        if self._orbit is not None:
+            o = self._orbit
+            d = (s.heading_rad - o.last_heading_rad + math.pi) % (2 * math.pi) - math.pi
+            o.turned_rad += d
+            o.last_heading_rad = s.heading_rad
+            o.samples.append((s.x_m, s.y_m, lift.netto_mps))
+        return self._command(s)
+
+    def _command(self, s: GliderState) -> Command:
+        st = self.state
+        pos = (s.x_m, s.y_m)
+        if st is SoarState.ENGINE:
+            target = self.route.target or self.region.centroid.coords[0]
+            return Command(
+                FlightMode.POWERED_CLIMB,
+                LateralMode.HEADING,
+                Setpoints(
+                    airspeed_mps=self.cfg.climb_airspeed_mps, heading_rad=bearing_rad(pos, target)
+                ),
+            )
+        if st is SoarState.MISSION_ENDED:
+            c = self.region.centroid.coords[0]
+            return Command(
+                FlightMode.GLIDE,
+                LateralMode.HEADING,
+                Setpoints(airspeed_mps=self.polar.best_glide_mps, heading_rad=bearing_rad(pos, c)),
+            )
+        if st in (SoarState.FIRST_TURN, SoarState.EXPLOIT, SoarState.CHASE_LIFT):
+            v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
+            if st is SoarState.FIRST_TURN:
+                bank = self.turn_direction * self.cfg.circle_bank_rad
+            else:
+                scale = 2.0 if st is SoarState.CHASE_LIFT else 1.0
+                radius = scale * circling_radius_m(
+                    self._core_radius_m, v, self.centring.bank_max_rad
+                )
+                bank = self.centring.bank_rad(s.tas_mps, radius, self._e_ddot, self.turn_direction)
+            return Command(
+                FlightMode.GLIDE, LateralMode.BANK, Setpoints(airspeed_mps=v, bank_rad=bank)
+            )
+        if st is SoarState.SEARCHING_ORBIT and self._orbit is not None:
+            heading = self._orbit_heading(pos, self._orbit.centre_xy, self.cfg.searching_radius_m)
+            v = self.polar.speed_to_fly_mps(0.0)
+            return Command(
+                FlightMode.GLIDE,
+                LateralMode.HEADING,
+                Setpoints(airspeed_mps=v, heading_rad=heading),
+            )
+        # navigation: glide to the target at the MacCready speed
+        if st is SoarState.MAINTAIN_SAFETY:
+            target = self.region.centroid.coords[0]
+        elif st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
+            f = self.lift_map.get(self._target_feature)
+            target = (f.x_m, f.y_m) if f is not None else self.region.centroid.coords[0]
+        else:
+            self.route.advance(pos)
+            target = self.route.target or self.region.centroid.coords[0]
+        mc = self.cfg.macready_mps if s.alt_m > self.cfg.thresholds.z_m else 0.0
+        v = self.polar.speed_to_fly_mps(mc, netto_mps=min(self._netto_mps, 0.0))
+        return Command(
+            FlightMode.GLIDE,
+            LateralMode.HEADING,
+            Setpoints(airspeed_mps=v, heading_rad=bearing_rad(pos, target)),
+        )
+
+    def _orbit_heading(self, pos, centre, radius_m) -> float:
+        """Heading that follows a circle of radius_m around centre in the turn direction."""
+        radial = bearing_rad(centre, pos)
+        tangent = radial + self.turn_direction * math.pi / 2
+        err = (distance_m(centre, pos) - radius_m) / radius_m
+        return (tangent + self.turn_direction * math.atan(1.5 * err)) % (2 * math.pi)
+
+    # ---- decisions (decision rate) -----------------------------------------------------
+    def decide(self, s: GliderState, camera=None) -> list[Transition]:
+        """Apply Alg. 1's rules once; returns the transitions made (usually none)."""
+        self._t_s = s.t_s
+        if camera is not None:
+            self._sense_targets(s, camera)
+        self._alt_history.append(s.alt_m)
+        self.lift_map.decay(s.t_s)
+        if not self.route.points:
+            self._new_route(s)
+        if self.state in NAVIGATION and self.route.done:
+            self._next_task(s)
+            if self.state is not SoarState.GO_TO_MAPPED_LIFT:
+                self._switch(s, self._navigation_state(), f"task {self.task.value}")
+        sit = self._situation(s)
+        self._lift_onset = False
+        d = next_state(sit, self.cfg.thresholds, self._resume())
+        if (
+            d is None
+            and self.state is SoarState.GO_TO_MAPPED_LIFT
+            and sit.mapped_lift_dist_m is None
+        ):
+            d = (self._navigation_state(), "mapped lift faded from the map")
+        if d is not None:
+            self._on_leave(s, d[0])
+            self._switch(s, d[0], d[1])
+        return self.transitions_since(s.t_s)
+
+    def transitions_since(self, t_s: float) -> list[Transition]:
+        out = []
+        for tr in reversed(self.transitions):
+            if tr.t_s < t_s:
+                break
+            out.append(tr)
+        return out[::-1]
+
+    def _resume(self) -> SoarState:
+        if self.state in NAVIGATION or self.state is SoarState.MAINTAIN_SAFETY:
+            return self.resume_state if self.state is SoarState.MAINTAIN_SAFETY else self.state
+        return self._navigation_state()
+
+    def _climb_avg(self) -> tuple[float, bool]:
+        h = self._alt_history
+        full = len(h) == h.maxlen
+        if len(h) < 2:
+            return 0.0, False
+        return (h[-1] - h[0]) / (len(h) - 1), full
+
+    def _situation(self, s: GliderState) -> Situation:
+        p = Point(s.x_m, s.y_m)
+        inside = self.region.contains(p)
+        well_inside = self.region.buffer(-self.cfg.roi_safe_margin_m).contains(p)
+        climb, full = self._climb_avg()
+        in_state = s.t_s - self.state_since_s
+        full = full and in_state >= self.cfg.thresholds.weak_window_s
+        orbit_done = self._orbit is not None and self._orbit.complete
+        dist, at = self._mapped_lift(s)
+        return Situation(
+            state=self.state,
+            time_in_state_s=in_state,
+            alt_m=s.alt_m,
+            battery_remaining_frac=s.battery_soc,
+            inside_roi=inside,
+            well_inside_roi=well_inside,
+            lift_onset=self._lift_onset,
+            near_rejected_lift=self.cfg.uses_maps
+            and self.lift_map.is_rejected_near(s.x_m, s.y_m, s.t_s),
+            orbit_complete=orbit_done,
+            w_c_mps=self._orbit_w_c(s) if self.state is SoarState.FIRST_TURN else None,
+            climb_avg_mps=climb,
+            climb_window_full=full,
+            mapped_lift_dist_m=dist,
+            at_mapped_lift=at,
+            route_done=self.route.done,
+            uses_maps=self.cfg.uses_maps,
+        )
+
+    def _mapped_lift(self, s: GliderState) -> tuple[float | None, bool]:
+        """Nearest mapped lift meeting the go-to criteria (distance, not entered recently)."""
+        if not self.cfg.uses_maps:
+            return None, False
+        th = self.cfg.thresholds
+        if self.state is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
+            f = self.lift_map.get(self._target_feature)
+            if f is None or self.lift_map.weight(f, s.t_s) <= 0.0:
+                return None, False
+            d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
+            return d, d <= th.arrive_m
+        cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
+        if not cands:
+            return None, False
+        f, d, _w = cands[0]
+        self._target_feature = f.id
+        return d, d <= th.arrive_m
+
+    def _orbit_w_c(self, s: GliderState) -> float | None:
+        o = self._orbit
+        if o is None or s.t_s - o.start_t_s < 5.0:
+            return None
+        return (s.alt_m - o.start_alt_m) / (s.t_s - o.start_t_s)
+
+    def _on_leave(self, s: GliderState, to: SoarState) -> None:
+        """Book-keeping when leaving a state: evaluate a first turn, update the lift map."""
+        if self.state is SoarState.FIRST_TURN and self._orbit is not None:
+            w_c = self._orbit_w_c(s)
+            self._last_w_c = w_c
+            x, y = self._core_estimate(s)
+            fid = self.lift_map.add(
+                x, y, w_c if w_c is not None else 0.0, self._core_radius_m, s.t_s
+            )
+            if self.cfg.uses_maps:
+                self.lift_prob.record_lift(x, y, s.t_s)
+            if to not in (SoarState.EXPLOIT, SoarState.CHASE_LIFT):
+                self.lift_map.mark_rejected(fid, s.t_s)
+            else:
+                self.lift_map.mark_entered(fid, s.t_s)
+                self._target_feature = fid
+        if self.state is SoarState.EXPLOIT and self._target_feature is not None:
+            climb, _ = self._climb_avg()
+            self.lift_map.update_strength(self._target_feature, climb, s.t_s)
+            self.lift_map.mark_entered(self._target_feature, s.t_s)
+        if self.state is SoarState.SEARCHING_ORBIT and self._target_feature is not None:
+            self.lift_map.mark_rejected(self._target_feature, s.t_s)
+        if to in NAVIGATION and to is not SoarState.GO_TO_MAPPED_LIFT:
+            self._target_feature = (
+                None if to is not SoarState.GO_TO_MAPPED_LIFT else self._target_feature
+            )
+
+    def _core_estimate(self, s: GliderState) -> tuple[float, float]:
+        """Netto-weighted centroid of the evaluation orbit's positive-lift samples."""
+        o = self._orbit
+        pts = [(x, y, w) for x, y, w in (o.samples if o else []) if w > 0]
+        if not pts:
+            return o.centre_xy if o else (s.x_m, s.y_m)
+        wsum = sum(w for *_, w in pts)
+        return (sum(x * w for x, _, w in pts) / wsum, sum(y * w for _, y, w in pts) / wsum)
+
+    def _switch(self, s: GliderState, to: SoarState, reason: str) -> None:
+        if to is self.state:
+            return
+        frm = self.state
+        if frm in NAVIGATION and to not in NAVIGATION:
+            self.resume_state = frm
+        self.state = to
+        self.state_since_s = s.t_s
+        self._alt_history.clear()
+        self._alt_history.append(s.alt_m)
+        if to in CIRCLING:
+            centre = (s.x_m, s.y_m)
+            if to is SoarState.SEARCHING_ORBIT and self._target_feature is not None:
+                f = self.lift_map.get(self._target_feature)
+                centre = (f.x_m, f.y_m) if f is not None else centre
+            keep = frm is SoarState.FIRST_TURN and to in SOARING
+            if not keep or self._orbit is None:
+                self._orbit = _Orbit(s.t_s, s.alt_m, s.heading_rad, centre)
+        else:
+            self._orbit = None
+        self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))
+
+    # ---- targets -----------------------------------------------------------------------
+    def _sense_targets(self, s: GliderState, camera) -> None:
+        """Record what the camera saw in the mission map (Alg. 1 lines 11-13)."""
+        self.mission_map.record_footprint(s.x_m, s.y_m, camera.radius_m, s.t_s)
+        for tid, (x, y) in zip(camera.target_ids, camera.positions, strict=True):
+            self.mission_map.record_detection(tid, x, y, s.t_s, 1.0)

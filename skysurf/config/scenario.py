@@ -1,0 +1,578 @@
+"""The scenario schema: one pydantic model per TOML section, validated at load.
+
+Units are SI with the unit in every name; positions are in the local flat-earth frame over the
+region of interest (x east, y north, metres, origin at the RoI's south-west corner); altitudes
+are above sea level (the paper's flat ground is at ``region.ground_alt_m``, default 0 m).
+Headings are compass degrees (0 north, 90 east). Every default is the paper's value or the
+default the reading notes (paper-notes sections 1 and 3) settle on, so an empty scenario with
+only a ``name`` is the paper's setup.
+
+Rules that span sections (starts inside the RoI, start altitudes below Z_max, fixed thermals
+and targets inside the RoI's bounding box) live on :class:`Scenario`. A rule that fails raises
+:class:`RuleError`, which carries the dotted key of the offending field relative to the model
+that checks it; the loader joins it to pydantic's location so that every message names the
+exact key.
+"""
+
+from __future__ import annotations
+
+import math
+from typing import Annotated, Literal, get_args
+
+from pydantic import (
+    AllowInfNan,
+    BaseModel,
+    ConfigDict,
+    Field,
+    Strict,
+    field_validator,
+    model_validator,
+)
+from shapely.geometry import LineString, Point, Polygon
+from shapely.validation import explain_validity
+
+from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
+from skysurf.sim.rates import Rates
+from skysurf.world.thermals import Thermal, ThermalSpawnConfig, mature_thermal
+
+__all__ = [
+    "CAMPAIGN_STRATEGIES",
+    "STRATEGIES",
+    "AircraftConfig",
+    "FixedTarget",
+    "FixedThermal",
+    "GlidersConfig",
+    "OutputConfig",
+    "RatesConfig",
+    "RegionConfig",
+    "RuleError",
+    "Scenario",
+    "SoaringConfig",
+    "StartSpec",
+    "Strategy",
+    "TargetsConfig",
+    "ThermalsConfig",
+    "WindConfig",
+    "fixed_thermals",
+    "glider_starts",
+    "heading_vector",
+    "thermal_spawn_config",
+]
+
+# TOML scalars are checked strictly: a string is never read as a number, nor a bool as an
+# int; an integer is accepted where a float belongs. Non-finite floats are rejected.
+Float = Annotated[float, Strict(), AllowInfNan(False)]
+Int = Annotated[int, Strict()]
+Bool = Annotated[bool, Strict()]
+Str = Annotated[str, Strict()]
+
+Strategy = Literal[
+    "proposed-rho1",
+    "proposed",
+    "proposed-rho0",
+    "semi-cooperative",
+    "non-cooperative",
+    "zero-knowledge",
+    "oracle",
+]
+STRATEGIES: tuple[str, ...] = get_args(Strategy)
+"""Every accepted strategy name (``proposed`` is an alias of ``proposed-rho1``)."""
+CAMPAIGN_STRATEGIES: tuple[str, ...] = (
+    "proposed-rho1",
+    "proposed-rho0",
+    "semi-cooperative",
+    "non-cooperative",
+    "zero-knowledge",
+)
+"""What ``--strategies all`` means (DESIGN.md): the five, without the alias and the oracle."""
+_STRATEGY_ALIASES = {"proposed": "proposed-rho1"}
+
+# The paper's world (paper-notes sec. 1): 598 thermals with lives of 6-10 min and 1790 targets
+# with lives of 6-30 min over 6 h in 36 km2. With a pre-warmed (stationary) birth process the
+# expected count is rate * area * (T + mean life), so the rates are
+#   thermals: 598 / (36 km2 * (6 h + 480 s))  = 2.708 per km2 per hour,
+#   targets: 1790 / (36 km2 * (6 h + 1080 s)) = 7.892 per km2 per hour.
+PAPER_THERMAL_RATE_PER_KM2_H = 2.708
+PAPER_TARGET_RATE_PER_KM2_H = 7.892
+PAPER_SIDE_M = 6000.0
+_PAPER_SQUARE = ((0.0, 0.0), (PAPER_SIDE_M, 0.0), (PAPER_SIDE_M, PAPER_SIDE_M), (0.0, PAPER_SIDE_M))
+
+DEFAULT_START_INSET_M = 200.0
+"""Default starts lie this far inside the RoI's southern edge."""
+
+
+class RuleError(ValueError):
+    """A rule on a model failed; ``key`` is the dotted path of the offending field, relative to
+    the model that raised it (joined to pydantic's location by the loader)."""
+
+    def __init__(self, key: str, message: str):
+        self.key = key
+        super().__init__(message)
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+# --------------------------------------------------------------------------------------------
+# Sections
+# --------------------------------------------------------------------------------------------
+
+
+_Vertices = tuple[tuple[float, float], ...]
+
+
+class RegionConfig(_Section):
+    """[region]: the RoI polygon in the local frame and the frame's geodetic origin."""
+
+    polygon_m: tuple[tuple[Float, Float], ...] = _PAPER_SQUARE
+    origin_lat_deg: Float = Field(43.6, gt=-90.0, lt=90.0)
+    origin_lon_deg: Float = Field(1.45, ge=-180.0, le=180.0)
+    ground_alt_m: Float = 0.0
+
+    @field_validator("polygon_m")
+    @classmethod
+    def _simple_polygon(cls, pts: _Vertices) -> _Vertices:
+        if len(pts) >= 2 and pts[0] == pts[-1]:
+            pts = pts[:-1]  # a closed ring written out: keep it open, so equal RoIs compare equal
+        if len(pts) < 3:
+            raise ValueError(f"needs at least 3 vertices, got {len(pts)}")
+        poly = Polygon(pts)
+        if not poly.is_valid:
+            raise ValueError(f"not a simple polygon: {explain_validity(poly)}")
+        if not poly.area > 0.0:
+            raise ValueError("the polygon has no area")
+        return pts
+
+    @property
+    def polygon(self) -> Polygon:
+        """The RoI as a shapely polygon (metres, local frame)."""
+        return Polygon(self.polygon_m)
+
+    @property
+    def bounds_m(self) -> tuple[float, float, float, float]:
+        """Bounding box (x_min, y_min, x_max, y_max)."""
+        xs = [p[0] for p in self.polygon_m]
+        ys = [p[1] for p in self.polygon_m]
+        return (min(xs), min(ys), max(xs), max(ys))
+
+    @property
+    def area_km2(self) -> float:
+        return self.polygon.area / 1e6
+
+    def contains(self, x_m: float, y_m: float) -> bool:
+        """True if the point lies strictly inside the RoI polygon."""
+        return self.polygon.contains(Point(x_m, y_m))
+
+    def in_bounds(self, x_m: float, y_m: float) -> bool:
+        """True if the point lies in the RoI's bounding box (edges included)."""
+        x0, y0, x1, y1 = self.bounds_m
+        return x0 <= x_m <= x1 and y0 <= y_m <= y1
+
+
+class AircraftConfig(_Section):
+    """[aircraft]: the airframe folder and the scenario's overrides of its metadata."""
+
+    folder: Str = Field(DEFAULT_AIRFRAME, min_length=1)
+    battery_wh: Float | None = Field(None, gt=0.0)
+    camera_fov_deg: Float | None = Field(None, gt=0.0, lt=180.0)
+
+    def effective_battery_wh(self, metadata: AirframeMetadata) -> float:
+        """Battery capacity: the scenario's value, else the airframe's (DESIGN precedence)."""
+        return metadata.battery.capacity_wh if self.battery_wh is None else self.battery_wh
+
+    def effective_camera_fov_deg(self, metadata: AirframeMetadata) -> float:
+        """Camera full cone angle: the scenario's value, else the airframe's."""
+        return metadata.camera.fov_deg if self.camera_fov_deg is None else self.camera_fov_deg
+
+
+class RatesConfig(_Section):
+    """[rates]: loop rates in Hz; each slower rate divides the one above it evenly."""
+
+    fdm_hz: Int = Field(120, gt=0)
+    wind_hz: Int = Field(30, gt=0)
+    guidance_hz: Int = Field(10, gt=0)
+    decision_hz: Int = Field(1, gt=0)
+    telemetry_hz: Int = Field(1, gt=0)
+
+    @model_validator(mode="after")
+    def _divide(self) -> RatesConfig:
+        try:
+            self.as_rates()
+        except ValueError as exc:
+            message = str(exc)
+            key = message.split("=", 1)[0].split(" ", 1)[0]
+            raise RuleError(key, message) from None
+        if self.telemetry_hz > self.guidance_hz or self.guidance_hz % self.telemetry_hz:
+            raise RuleError(
+                "telemetry_hz",
+                f"telemetry_hz={self.telemetry_hz} must divide guidance_hz={self.guidance_hz}"
+                " evenly",
+            )
+        return self
+
+    def as_rates(self) -> Rates:
+        """The loop's :class:`~skysurf.sim.rates.Rates`."""
+        return Rates(
+            fdm_hz=self.fdm_hz,
+            wind_hz=self.wind_hz,
+            guidance_hz=self.guidance_hz,
+            decision_hz=self.decision_hz,
+        )
+
+
+class StartSpec(_Section):
+    """One glider's start: position, altitude (None: ``gliders.start_alt_m``) and heading."""
+
+    x_m: Float
+    y_m: Float
+    alt_m: Float | None = None
+    heading_deg: Float = Field(0.0, ge=-360.0, le=360.0)
+
+
+class GlidersConfig(_Section):
+    """[gliders]: fleet size, start altitude and optional explicit starts."""
+
+    count: Int = Field(4, ge=1, le=6)
+    start_alt_m: Float = 500.0
+    start: tuple[StartSpec, ...] | None = None
+
+    @model_validator(mode="after")
+    def _enough_starts(self) -> GlidersConfig:
+        if self.start is not None and len(self.start) < self.count:
+            raise RuleError(
+                "start", f"{len(self.start)} starts listed, fewer than count = {self.count}"
+            )
+        return self
+
+
+def _check_order(model: BaseModel, *pairs: tuple[str, str]) -> None:
+    for lo, hi in pairs:
+        a, b = getattr(model, lo), getattr(model, hi)
+        if not a <= b:
+            raise RuleError(lo, f"{lo} ({a:g}) must not exceed {hi} ({b:g})")
+
+
+class FixedThermal(_Section):
+    """One listed thermal. ``mature = true``: full strength over the whole mission (its birth
+    and life are then chosen by :func:`skysurf.world.thermals.mature_thermal`); otherwise it is
+    born at ``birth_s`` and lives ``life_s`` with the usual lifecycle."""
+
+    x_m: Float
+    y_m: Float
+    radius_m: Float = Field(gt=0.0)
+    core_mps: Float = Field(gt=0.0)
+    birth_s: Float = Field(0.0, ge=0.0)
+    life_s: Float | None = Field(None, gt=0.0)
+    mature: Bool = False
+
+    @model_validator(mode="after")
+    def _life(self) -> FixedThermal:
+        if self.mature:
+            if self.life_s is not None:
+                raise RuleError("life_s", "a mature thermal lasts the whole mission: drop life_s")
+            if self.birth_s != 0.0:
+                raise RuleError("birth_s", "a mature thermal lasts the whole mission: drop birth_s")
+        elif self.life_s is None:
+            raise RuleError("life_s", "life_s is required unless mature = true")
+        return self
+
+
+class ThermalsConfig(_Section):
+    """[thermals]: the random birth process (paper-notes sec. 1 and 3) and listed thermals.
+
+    ``enabled = false`` removes every thermal, random and listed; ``rate_per_km2_h = 0``
+    keeps only the listed ones."""
+
+    enabled: Bool = True
+    rate_per_km2_h: Float = Field(PAPER_THERMAL_RATE_PER_KM2_H, ge=0.0)
+    life_min_s: Float = Field(360.0, gt=0.0)
+    life_max_s: Float = Field(600.0, gt=0.0)
+    radius_min_m: Float = Field(50.0, gt=0.0)
+    radius_max_m: Float = Field(100.0, gt=0.0)
+    core_min_mps: Float = Field(0.1, ge=0.0)
+    core_max_mps: Float = Field(4.0, gt=0.0)
+    min_separation_m: Float = Field(0.0, ge=0.0)
+    fixed: tuple[FixedThermal, ...] = ()
+
+    @model_validator(mode="after")
+    def _ranges(self) -> ThermalsConfig:
+        _check_order(
+            self,
+            ("life_min_s", "life_max_s"),
+            ("radius_min_m", "radius_max_m"),
+            ("core_min_mps", "core_max_mps"),
+        )
+        return self
+
+
+class FixedTarget(_Section):
+    """One listed target, alive on [birth_s, birth_s + life_s)."""
+
+    x_m: Float
+    y_m: Float
+    birth_s: Float = Field(0.0, ge=0.0)
+    life_s: Float = Field(gt=0.0)
+
+
+class TargetsConfig(_Section):
+    """[targets]: the random birth process of targets (lives uniform in [life_min_s,
+    life_max_s], pre-warmed) and listed targets; ``enabled = false`` removes them all."""
+
+    enabled: Bool = True
+    rate_per_km2_h: Float = Field(PAPER_TARGET_RATE_PER_KM2_H, ge=0.0)
+    life_min_s: Float = Field(360.0, gt=0.0)
+    life_max_s: Float = Field(1800.0, gt=0.0)
+    fixed: tuple[FixedTarget, ...] = ()
+
+    @model_validator(mode="after")
+    def _ranges(self) -> TargetsConfig:
+        _check_order(self, ("life_min_s", "life_max_s"))
+        return self
+
+    @property
+    def mean_life_s(self) -> float:
+        return 0.5 * (self.life_min_s + self.life_max_s)
+
+    def expected_count(self, area_km2: float, duration_s: float) -> float:
+        """Expected number of random targets whose life overlaps [0, duration_s]."""
+        if not self.enabled:
+            return 0.0
+        return self.rate_per_km2_h * area_km2 * (duration_s + self.mean_life_s) / 3600.0
+
+
+class WindConfig(_Section):
+    """[wind]: an optional uniform horizontal wind; thermals drift with it."""
+
+    east_mps: Float = 0.0
+    north_mps: Float = 0.0
+
+
+class SoaringConfig(_Section):
+    """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset
+    (paper-notes sec. 1 for Z_min and Z_max, sec. 3 "Thresholds" and "sensing" for the rest)."""
+
+    z_min_m: Float = 200.0
+    z_m: Float = 400.0
+    z_max_m: Float = 1000.0
+    delta_map_m: Float = Field(1500.0, gt=0.0)
+    delta_l_s: Float = Field(120.0, gt=0.0)
+    w_c_min_mps: Float = Field(0.5, ge=0.0)
+    tau_t_s: Float = Field(30.0, gt=0.0)
+    delta_t_s: Float = Field(10.0, gt=0.0)
+    reserve_frac: Float = Field(0.2, ge=0.0, lt=1.0)
+    c_max_s: Float = Field(600.0, gt=0.0)
+    lift_threshold_mps: Float = Field(0.3, ge=0.0)
+    lift_window_s: Float = Field(2.0, gt=0.0)
+    lambda_penalty: Float = Field(1.0, ge=0.0)
+    radio_range_m: Float = Field(4000.0, gt=0.0)
+    r_safe_m: Float = Field(30.0, ge=0.0)
+    q_u_m: Float = Field(1000.0, gt=0.0)
+    lift_grid_cell_m: Float = Field(200.0, gt=0.0)
+
+    @model_validator(mode="after")
+    def _altitudes(self) -> SoaringConfig:
+        if not self.z_min_m < self.z_max_m:
+            raise RuleError(
+                "z_min_m", f"z_min_m ({self.z_min_m:g}) must be below z_max_m ({self.z_max_m:g})"
+            )
+        if not self.z_min_m < self.z_m < self.z_max_m:
+            raise RuleError(
+                "z_m",
+                f"z_m ({self.z_m:g}) must lie strictly between z_min_m ({self.z_min_m:g})"
+                f" and z_max_m ({self.z_max_m:g})",
+            )
+        return self
+
+
+class OutputConfig(_Section):
+    """[output]: what a run writes besides telemetry."""
+
+    map_snapshot_s: Float = Field(60.0, gt=0.0)
+    progress: Bool = True
+
+
+# --------------------------------------------------------------------------------------------
+# The scenario
+# --------------------------------------------------------------------------------------------
+
+
+class Scenario(_Section):
+    """A whole scenario file, validated. Defaults: the paper's setup (paper-notes sec. 1)."""
+
+    name: Str = Field(min_length=1)
+    description: Str = ""
+    seed: Int = Field(1, ge=0)
+    duration_h: Float = Field(6.0, gt=0.0)
+    strategy: Strategy = "non-cooperative"
+    region: RegionConfig = RegionConfig()
+    aircraft: AircraftConfig = AircraftConfig()
+    rates: RatesConfig = RatesConfig()
+    gliders: GlidersConfig = GlidersConfig()
+    thermals: ThermalsConfig = ThermalsConfig()
+    targets: TargetsConfig = TargetsConfig()
+    wind: WindConfig = WindConfig()
+    soaring: SoaringConfig = SoaringConfig()
+    output: OutputConfig = OutputConfig()
+
+    @field_validator("strategy")
+    @classmethod
+    def _canonical_strategy(cls, name: str) -> str:
+        return _STRATEGY_ALIASES.get(name, name)
+
+    @model_validator(mode="after")
+    def _cross_section(self) -> Scenario:
+        ground = self.region.ground_alt_m
+        z_max = self.soaring.z_max_m
+        if not self.soaring.z_min_m > ground:
+            raise RuleError(
+                "soaring.z_min_m",
+                f"z_min_m ({self.soaring.z_min_m:g}) must be above region.ground_alt_m"
+                f" ({ground:g})",
+            )
+        _check_start_alt("gliders.start_alt_m", self.gliders.start_alt_m, ground, z_max)
+        region = self.region
+        for i, start in enumerate(self.gliders.start or ()):
+            if not region.contains(start.x_m, start.y_m):
+                raise RuleError(
+                    f"gliders.start.{i}",
+                    f"start ({start.x_m:g}, {start.y_m:g}) lies outside the region polygon",
+                )
+            if start.alt_m is not None:
+                _check_start_alt(f"gliders.start.{i}.alt_m", start.alt_m, ground, z_max)
+        for section, items in (("thermals", self.thermals.fixed), ("targets", self.targets.fixed)):
+            for i, item in enumerate(items):
+                _check_in_bounds(f"{section}.fixed.{i}", item.x_m, item.y_m, region)
+        return self
+
+    @property
+    def duration_s(self) -> float:
+        """Mission length in seconds (rounded to the microsecond: 1/3 h is 1200 s)."""
+        return round(self.duration_h * 3600.0, 6)
+
+    @property
+    def wind_en_mps(self) -> tuple[float, float]:
+        """Horizontal wind (east, north)."""
+        return (self.wind.east_mps, self.wind.north_mps)
+
+
+def _check_start_alt(key: str, alt_m: float, ground_m: float, z_max_m: float) -> None:
+    if not ground_m < alt_m <= z_max_m:
+        raise RuleError(
+            key,
+            f"start altitude {alt_m:g} m must be above the ground ({ground_m:g} m) and at most"
+            f" soaring.z_max_m ({z_max_m:g} m)",
+        )
+
+
+def _check_in_bounds(key: str, x_m: float, y_m: float, region: RegionConfig) -> None:
+    x0, y0, x1, y1 = region.bounds_m
+    if not x0 <= x_m <= x1:
+        raise RuleError(f"{key}.x_m", f"x_m ({x_m:g}) lies outside the region [{x0:g}, {x1:g}]")
+    if not y0 <= y_m <= y1:
+        raise RuleError(f"{key}.y_m", f"y_m ({y_m:g}) lies outside the region [{y0:g}, {y1:g}]")
+
+
+# --------------------------------------------------------------------------------------------
+# What other parts need from a scenario
+# --------------------------------------------------------------------------------------------
+
+
+def glider_starts(scenario: Scenario) -> list[StartSpec]:
+    """The ``gliders.count`` starts, each with its altitude filled in.
+
+    Listed starts are used in order. Without them, the gliders are spread evenly along the
+    chord of the RoI ``DEFAULT_START_INSET_M`` (200 m) north of its southern-most point, at
+    the centres of ``count`` equal parts, heading north (for a polygon whose southern band is
+    narrower than that, along the chord through the middle of its bounding box).
+    """
+    g = scenario.gliders
+    if g.start is not None:
+        return [
+            s if s.alt_m is not None else s.model_copy(update={"alt_m": g.start_alt_m})
+            for s in g.start[: g.count]
+        ]
+    poly = scenario.region.polygon
+    x0, y0, x1, y1 = poly.bounds
+    chord = _chord(poly, y0 + DEFAULT_START_INSET_M, x0, x1)
+    if chord is None:
+        chord = _chord(poly, 0.5 * (y0 + y1), x0, x1)
+    assert chord is not None  # the middle line of a valid polygon's box always crosses it
+    total = sum(seg.length for seg in chord)
+    starts = []
+    for i in range(g.count):
+        along = (i + 0.5) / g.count * total
+        for seg in chord:
+            if along <= seg.length:
+                p = seg.interpolate(along)
+                break
+            along -= seg.length
+        starts.append(StartSpec(x_m=p.x, y_m=p.y, alt_m=g.start_alt_m, heading_deg=0.0))
+    return starts
+
+
+def _chord(poly: Polygon, y_m: float, x0: float, x1: float) -> list[LineString] | None:
+    """The parts of the horizontal line y = y_m inside the polygon, west to east."""
+    cut = poly.intersection(LineString([(x0 - 1.0, y_m), (x1 + 1.0, y_m)]))
+    parts = [g for g in getattr(cut, "geoms", [cut]) if isinstance(g, LineString)]
+    parts = [g for g in parts if g.length > 0.0]
+    return sorted(parts, key=lambda g: g.bounds[0]) or None
+
+
+def thermal_spawn_config(scenario: Scenario) -> ThermalSpawnConfig:
+    """The spawner's parameters over the RoI's bounding box (rate 0 if thermals are off)."""
+    t = scenario.thermals
+    x0, y0, x1, y1 = scenario.region.bounds_m
+    return ThermalSpawnConfig(
+        x_min_m=x0,
+        y_min_m=y0,
+        x_max_m=x1,
+        y_max_m=y1,
+        life_min_s=t.life_min_s,
+        life_max_s=t.life_max_s,
+        radius_min_m=t.radius_min_m,
+        radius_max_m=t.radius_max_m,
+        core_min_mps=t.core_min_mps,
+        core_max_mps=t.core_max_mps,
+        rate_per_km2_h=t.rate_per_km2_h if t.enabled else 0.0,
+        min_separation_m=t.min_separation_m,
+    )
+
+
+def fixed_thermals(scenario: Scenario, first_id: int = 1) -> list[Thermal]:
+    """The listed thermals as :class:`Thermal` objects with ids from ``first_id`` in order
+    (none if thermals are off). Mature ones are at full strength over [0, duration_s] and
+    centred at (x_m, y_m) at t = 0, drifting with the wind like the others."""
+    if not scenario.thermals.enabled:
+        return []
+    out = []
+    for k, f in enumerate(scenario.thermals.fixed):
+        if f.mature:
+            th = mature_thermal(
+                first_id + k,
+                f.x_m,
+                f.y_m,
+                f.radius_m,
+                f.core_mps,
+                scenario.duration_s,
+                wind_en_mps=scenario.wind_en_mps,
+            )
+        else:
+            assert f.life_s is not None  # FixedThermal requires it unless mature
+            th = Thermal(
+                id=first_id + k,
+                x_m=f.x_m,
+                y_m=f.y_m,
+                radius_m=f.radius_m,
+                core_mps=f.core_mps,
+                birth_s=f.birth_s,
+                life_s=f.life_s,
+            )
+        out.append(th)
+    return out
+
+
+def heading_vector(heading_deg: float) -> tuple[float, float]:
+    """Unit (east, north) vector of a compass heading."""
+    h = math.radians(heading_deg)
+    return (math.sin(h), math.cos(h))

@@ -1,0 +1,424 @@
+"""One mission: the world, the gliders (JSBSim FDM + autopilot + pilot) and the loop.
+
+Rates (DESIGN): FDM and autopilot at fdm_hz inside JSBSim; the thermal field at wind_hz
+(FlightLoop); guidance at guidance_hz (each pilot's `guidance`); decisions, camera and
+recording at decision_hz. sim/ is the only place that holds both the world's truth and
+the gliders' brains; it hands each brain only its own state and its sensors' readings.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from shapely.geometry import Polygon
+
+from skysurf.agent.pilot import Command, Pilot, PilotConfig
+from skysurf.agent.rules import Thresholds
+from skysurf.agent.states import SOARING, SoarState
+from skysurf.autopilot.autopilot import Autopilot
+from skysurf.errors import FDMDivergedError, InputError
+from skysurf.fdm.glider import Glider, InitialState
+from skysurf.geo import GeodeticOrigin
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.sensors.camera import Camera
+from skysurf.sim.flight import FlightLoop
+from skysurf.sim.rates import Rates
+from skysurf.sim.recorder import Recorder
+from skysurf.sim.seeds import jsbsim_seed, stream
+from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
+from skysurf.world.thermals import Thermal, ThermalField, spawn_thermals
+
+IMPLEMENTED_STRATEGIES = ("non-cooperative", "zero-knowledge")
+_POLARS: dict[tuple[str, float], PolarModel] = {}
+
+
+def polar_model(aircraft_dir: Path) -> PolarModel:
+    """The flown polar of an airframe folder, flown once per process (about 2 s)."""
+    from skysurf.autopilot.polar import fly_polar
+
+    xml = aircraft_dir / f"{aircraft_dir.name}.xml"
+    key = (str(aircraft_dir.resolve()), xml.stat().st_mtime)
+    if key not in _POLARS:
+        _POLARS[key] = PolarModel.from_polar(fly_polar(aircraft_dir))
+    return _POLARS[key]
+
+
+@dataclass
+class GliderRun:
+    """A glider in the mission and its book-keeping."""
+
+    index: int
+    glider: Glider
+    autopilot: Autopilot
+    pilot: Pilot
+    status: str = "ok"
+    ended_at_s: float | None = None
+    last_command: Command | None = None
+    thermal_climb_s: float = 0.0
+    engine_s: float = 0.0
+    updrafts_detected: set[int] = field(default_factory=set)
+    updrafts_exploited: set[int] = field(default_factory=set)
+    targets_seen: set[int] = field(default_factory=set)
+
+
+@dataclass
+class MissionResult:
+    scenario: object
+    frames: dict
+    world: list[dict]
+    summary: dict
+
+
+class Mission:
+    """Builds and flies one scenario."""
+
+    def __init__(self, scenario, scenario_path: Path | str | None = None):
+        from skysurf.config.loader import resolve_aircraft_folder
+        from skysurf.config.scenario import glider_starts, thermal_spawn_config
+
+        self.scenario = sc = scenario
+        self.path = Path(scenario_path) if scenario_path else Path("scenario.toml")
+        if sc.strategy not in IMPLEMENTED_STRATEGIES:
+            raise InputError(
+                self.path,
+                f"strategy '{sc.strategy}' is not available yet (it comes with cooperation); "
+                f"available: {', '.join(IMPLEMENTED_STRATEGIES)}",
+                key="strategy",
+            )
+        r = sc.rates
+        self.rates = Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz)
+        self.duration_s = sc.duration_s
+        self.region = Polygon(sc.region.polygon_m)
+        self.origin = GeodeticOrigin(
+            sc.region.origin_lat_deg, sc.region.origin_lon_deg, sc.region.ground_alt_m
+        )
+        self.wind_en = (sc.wind.east_mps, sc.wind.north_mps)
+        self.thermals = self._thermals(thermal_spawn_config(sc))
+        self.field = ThermalField(self.thermals, self.wind_en)
+        self.targets = self._targets()
+        self.target_field = TargetField(self.targets)
+        self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
+        self.polar = polar_model(self.aircraft_dir)
+        self.runs = [
+            self._glider(i, s) for i, s in enumerate(glider_starts(sc)[: sc.gliders.count])
+        ]
+        self.loop = FlightLoop(
+            [gr.glider for gr in self.runs],
+            self.field,
+            self.rates,
+            horizontal_wind_en_mps=self.wind_en,
+        )
+        fov = sc.aircraft.camera_fov_deg or self.runs[0].glider.metadata.camera.fov_deg
+        self.camera = Camera(fov)
+        self.recorder = Recorder()
+
+    # ---- construction ------------------------------------------------------------------
+    def _thermals(self, spawn_cfg) -> list[Thermal]:
+        from skysurf.config.scenario import fixed_thermals
+
+        sc = self.scenario
+        out: list[Thermal] = []
+        if sc.thermals.enabled:
+            out = spawn_thermals(
+                spawn_cfg, self.duration_s, stream(sc.seed, "thermals"), wind_en_mps=self.wind_en
+            )
+        if sc.thermals.enabled:
+            out += fixed_thermals(sc, first_id=max((t.id for t in out), default=0) + 1)
+        return out
+
+    def _targets(self) -> list[Target]:
+        sc = self.scenario
+        out: list[Target] = []
+        minx, miny, maxx, maxy = self.region.bounds
+        if sc.targets.enabled:
+            cfg = TargetSpawnConfig(
+                x_min_m=minx,
+                y_min_m=miny,
+                x_max_m=maxx,
+                y_max_m=maxy,
+                life_min_s=sc.targets.life_min_s,
+                life_max_s=sc.targets.life_max_s,
+                rate_per_km2_h=sc.targets.rate_per_km2_h,
+            )
+            out = spawn_targets(cfg, self.duration_s, stream(sc.seed, "targets"))
+        next_id = max((t.id for t in out), default=0) + 1
+        for k, f in enumerate(sc.targets.fixed):
+            out.append(Target(next_id + k, f.x_m, f.y_m, f.birth_s, f.life_s))
+        return out
+
+    def _glider(self, i: int, start) -> GliderRun:
+        sc = self.scenario
+        name = f"glider-{i + 1}"
+        g = Glider(
+            self.aircraft_dir,
+            fdm_hz=self.rates.fdm_hz,
+            origin=self.origin,
+            name=name,
+            seed=jsbsim_seed(sc.seed, name),
+            battery_wh=sc.aircraft.battery_wh,
+        )
+        alt = start.alt_m if start.alt_m is not None else sc.gliders.start_alt_m
+        heading = math.radians(start.heading_deg or 0.0)
+        g.reset(
+            InitialState(
+                x_m=start.x_m,
+                y_m=start.y_m,
+                alt_m=alt,
+                tas_mps=self.polar.best_glide_mps,
+                heading_rad=heading,
+            )
+        )
+        ap = Autopilot(g)
+        so = sc.soaring
+        th = Thresholds(
+            z_min_m=so.z_min_m,
+            z_m=so.z_m,
+            z_max_m=so.z_max_m,
+            delta_map_m=so.delta_map_m,
+            delta_l_s=so.delta_l_s,
+            w_c_min_mps=so.w_c_min_mps,
+            reserve_frac=so.reserve_frac,
+        )
+        fov = sc.aircraft.camera_fov_deg or g.metadata.camera.fov_deg
+        cfg = PilotConfig(
+            thresholds=th,
+            guidance_hz=self.rates.guidance_hz,
+            uses_maps=sc.strategy != "zero-knowledge",
+            c_max_s=so.c_max_s,
+            lift_threshold_mps=so.lift_threshold_mps,
+            lift_window_s=so.lift_window_s,
+            camera_fov_deg=fov,
+            q_u_m=so.q_u_m,
+            grid_cell_m=so.lift_grid_cell_m,
+            climb_airspeed_mps=g.metadata.limits.airspeed_min_mps + 3.5,
+        )
+        pilot = Pilot(
+            i + 1,
+            cfg,
+            self.polar,
+            self.region,
+            stream(sc.seed, f"planner/{name}"),
+            task_offset=0,
+            sweep_direction=1 if i % 2 == 0 else -1,
+            turn_direction=1 if i % 2 == 0 else -1,
+        )
+        return GliderRun(i, g, ap, pilot)
+
+    # ---- flying ------------------------------------------------------------------------
+    def _apply(self, gr: GliderRun, cmd: Command) -> None:
+        last = gr.last_command
+        if last is None or last.mode is not cmd.mode or last.lateral is not cmd.lateral:
+            gr.autopilot.engage(cmd.mode, cmd.lateral)
+        if last is None or last.setpoints != cmd.setpoints:
+            gr.autopilot.command(cmd.setpoints)
+        gr.last_command = cmd
+
+    def _true_thermal(self, x_m: float, y_m: float, t_s: float) -> int:
+        """The live thermal whose core is nearest (within 1.5 radii), for the truth counts."""
+        best, best_d = -1, math.inf
+        for th in self.field.live(t_s):
+            cx, cy = th.centre_at(t_s, self.wind_en)
+            d = math.hypot(x_m - cx, y_m - cy)
+            if d <= 1.5 * th.radius_m and d < best_d:
+                best, best_d = th.id, d
+        return best
+
+    def run(self, progress: Callable[[float], None] | None = None) -> MissionResult:
+        rates = self.rates
+        wind_per_guid = rates.wind_ticks_per_guidance
+        guid_per_dec = rates.guidance_ticks_per_decision
+        dt_dec = 1.0 / rates.decision_hz
+        n_dec = round(self.duration_s * rates.decision_hz)
+        rec = self.recorder
+        wall0 = time.perf_counter()
+        for gr in self.runs:
+            s = gr.glider.state()
+            self._apply(gr, gr.pilot.guidance(s))
+            rec.event(
+                0.0, gr.index + 1, "start", to_state=gr.pilot.state.value, reason="mission start"
+            )
+        for k in range(n_dec):
+            for _ in range(guid_per_dec):
+                self.loop.advance(wind_per_guid)
+                for gr in self.runs:
+                    if gr.status == "ok" and self.loop.active[gr.index]:
+                        self._apply(gr, gr.pilot.guidance(gr.glider.state()))
+            self._decision_tick((k + 1) * dt_dec, dt_dec)
+            if progress is not None:
+                progress((k + 1) * dt_dec)
+            if all(gr.status != "ok" for gr in self.runs):
+                break
+        wall_s = time.perf_counter() - wall0
+        return self._result(wall_s)
+
+    def _decision_tick(self, t_s: float, dt_s: float) -> None:
+        rec = self.recorder
+        for gr in self.runs:
+            gid = gr.index + 1
+            if gr.status == "ok" and not self.loop.active[gr.index]:
+                exc: FDMDivergedError = self.loop.diverged[gr.index]
+                gr.status, gr.ended_at_s = "diverged", exc.t_s
+                rec.event(exc.t_s, gid, "fault", reason=str(exc))
+            if gr.status != "ok":
+                continue
+            s = gr.glider.state()
+            agl = s.alt_m - self.origin.alt_m
+            cam = self.camera.observe(self.target_field, s.x_m, s.y_m, agl, t_s)
+            pilot = gr.pilot
+            before = pilot.state
+            for tr in pilot.decide(s, cam):
+                self._on_transition(gr, tr, s)
+            for tid in cam.target_ids:
+                rec.detections.append((t_s, gid, tid))
+                if tid not in gr.targets_seen:
+                    gr.targets_seen.add(tid)
+                    rec.event(t_s, gid, "target_detected", target_id=tid)
+            if before in SOARING and s.vu_mps > 0.0 and s.throttle == 0.0:
+                gr.thermal_climb_s += dt_s
+            if before is SoarState.ENGINE:
+                gr.engine_s += dt_s
+            lift = float(self.field.updraft_mps([s.x_m], [s.y_m], t_s)[0])
+            rec.telemetry.append(
+                (
+                    t_s,
+                    gid,
+                    s.x_m,
+                    s.y_m,
+                    s.alt_m,
+                    s.tas_mps,
+                    s.vu_mps,
+                    s.roll_rad,
+                    s.heading_rad,
+                    pilot.state.value,
+                    pilot.task.value,
+                    s.throttle,
+                    s.battery_used_wh,
+                    s.battery_soc,
+                    True,
+                    pilot._netto_mps,
+                    lift,
+                    cam.radius_m,
+                )
+            )
+            snap = self.scenario.output.map_snapshot_s
+            if int(t_s) % int(snap) == 0:
+                for f, w in pilot.lift_map.live(t_s):
+                    rec.maps.append((t_s, gid, f.id, f.x_m, f.y_m, f.strength_mps, w))
+            if pilot.state is SoarState.MISSION_ENDED:
+                gr.status, gr.ended_at_s = "battery_reserve", t_s
+                self.loop.retire_quietly(gr.index)
+
+    def _on_transition(self, gr: GliderRun, tr, s) -> None:
+        rec, gid = self.recorder, gr.index + 1
+        rec.event(tr.t_s, gid, "state", tr.reason, tr.from_state.value, tr.to_state.value)
+        if tr.to_state is SoarState.FIRST_TURN:
+            tid = self._true_thermal(s.x_m, s.y_m, tr.t_s)
+            if tid >= 0:
+                gr.updrafts_detected.add(tid)
+            rec.event(tr.t_s, gid, "thermal_entered", thermal_id=tid, reason=tr.reason)
+        if tr.to_state is SoarState.EXPLOIT:
+            tid = self._true_thermal(s.x_m, s.y_m, tr.t_s)
+            if tid >= 0:
+                gr.updrafts_exploited.add(tid)
+                gr.updrafts_detected.add(tid)
+        if tr.from_state in SOARING and tr.to_state not in SOARING:
+            rec.event(tr.t_s, gid, "thermal_exited", reason=tr.reason)
+        if tr.to_state is SoarState.ENGINE:
+            rec.event(tr.t_s, gid, "motor_on", reason=tr.reason)
+        if tr.from_state is SoarState.ENGINE:
+            rec.event(tr.t_s, gid, "motor_off", reason=tr.reason)
+
+    # ---- results -----------------------------------------------------------------------
+    def _result(self, wall_s: float) -> MissionResult:
+        from skysurf.analysis.metrics import (
+            f1_detection,
+            f2_flight_time,
+            f3_energy,
+            unique_targets_detected,
+        )
+
+        frames = self.recorder.frames()
+        tel = frames["telemetry"]
+        mass = self.runs[0].glider.get("inertia/mass-slugs") * 14.593902937
+        tel["mass_kg"] = mass
+        world = [
+            {
+                "id": t.id,
+                "kind": "thermal",
+                "x_m": t.x_m,
+                "y_m": t.y_m,
+                "radius_m": t.radius_m,
+                "strength_mps": t.core_mps,
+                "birth_s": t.birth_s,
+                "life_s": t.life_s,
+            }
+            for t in self.thermals
+        ] + [
+            {
+                "id": t.id,
+                "kind": "target",
+                "x_m": t.x_m,
+                "y_m": t.y_m,
+                "radius_m": 0.0,
+                "strength_mps": 0.0,
+                "birth_s": t.birth_s,
+                "life_s": t.life_s,
+            }
+            for t in self.targets
+        ]
+        import pandas as pd
+
+        targets_df = pd.DataFrame(
+            [(t.id, t.birth_s, t.life_s) for t in self.targets], columns=["id", "birth_s", "life_s"]
+        )
+        so = self.scenario.soaring
+        det = frames["detections"]
+        gliders = []
+        for gr in self.runs:
+            sub = tel[tel.glider_id == gr.index + 1]
+            last = sub.iloc[-1] if len(sub) else None
+            gliders.append(
+                {
+                    "id": gr.index + 1,
+                    "status": gr.status,
+                    "ended_at_s": gr.ended_at_s,
+                    "airborne_s": float(last.t_s) if last is not None else 0.0,
+                    "thermal_climb_s": gr.thermal_climb_s,
+                    "engine_s": gr.engine_s,
+                    "battery_used_wh": float(last.battery_used_wh) if last is not None else 0.0,
+                    "battery_remaining_frac": float(last.battery_remaining_frac)
+                    if last is not None
+                    else 1.0,
+                    "updrafts_detected": len(gr.updrafts_detected),
+                    "updrafts_exploited": len(gr.updrafts_exploited),
+                    "targets_detected_unique": len(gr.targets_seen),
+                }
+            )
+        statuses = {g["status"] for g in gliders}
+        summary = {
+            "status": "degraded" if "diverged" in statuses else "ok",
+            "scenario": self.scenario.name,
+            "strategy": self.scenario.strategy,
+            "seed": self.scenario.seed,
+            "n_gliders": len(self.runs),
+            "duration_s": self.duration_s,
+            "fdm_hz": self.rates.fdm_hz,
+            "fdm_steps": self.loop.fdm_steps,
+            "wall_s": wall_s,
+            "updrafts_spawned": sum(
+                1 for t in self.thermals if t.birth_s < self.duration_s and t.death_s > 0
+            ),
+            "targets_spawned": len(self.targets),
+            "F1": f1_detection(det, targets_df, so.tau_t_s, self.duration_s),
+            "F2": f2_flight_time(tel, so.reserve_frac),
+            "F3": f3_energy(tel, so.lambda_penalty),
+            "targets_detected_unique": int(unique_targets_detected(det)),
+            "updrafts_detected": len(set().union(*(gr.updrafts_detected for gr in self.runs))),
+            "updrafts_exploited": len(set().union(*(gr.updrafts_exploited for gr in self.runs))),
+            "gliders": gliders,
+        }
+        return MissionResult(self.scenario, frames, world, summary)
