@@ -12,9 +12,11 @@ from __future__ import annotations
 import math
 from collections import deque
 from dataclasses import dataclass, field
+from typing import NamedTuple
 
 import numpy as np
-from shapely.geometry import Point, Polygon
+from shapely import contains_xy, prepare
+from shapely.geometry import Polygon
 
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
@@ -60,8 +62,7 @@ class PilotConfig:
     explore_points: int = 6
 
 
-@dataclass(frozen=True)
-class Command:
+class Command(NamedTuple):
     """What guidance asks of the autopilot this tick."""
 
     mode: FlightMode
@@ -134,6 +135,11 @@ class Pilot:
         self._core_radius_m = config.thermal_radius_guess_m
         self._last_w_c: float | None = None
         self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
+        self._inside = region.buffer(-config.roi_margin_m) if config.roi_margin_m else region
+        self._well_inside = region.buffer(-config.roi_safe_margin_m)
+        prepare(self._inside)
+        prepare(self._well_inside)
+        self._centroid = tuple(region.centroid.coords[0])
 
     # ---- the route ---------------------------------------------------------------------
     def _new_route(self, s: GliderState) -> None:
@@ -209,7 +215,7 @@ class Pilot:
         st = self.state
         pos = (s.x_m, s.y_m)
         if st is SoarState.ENGINE:
-            target = self.route.target or self.region.centroid.coords[0]
+            target = self.route.target or self._centroid
             return Command(
                 FlightMode.POWERED_CLIMB,
                 LateralMode.HEADING,
@@ -218,7 +224,7 @@ class Pilot:
                 ),
             )
         if st is SoarState.MISSION_ENDED:
-            c = self.region.centroid.coords[0]
+            c = self._centroid
             return Command(
                 FlightMode.GLIDE,
                 LateralMode.HEADING,
@@ -247,13 +253,13 @@ class Pilot:
             )
         # navigation: glide to the target at the MacCready speed
         if st is SoarState.MAINTAIN_SAFETY:
-            target = self.region.centroid.coords[0]
+            target = self._centroid
         elif st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
-            target = (f.x_m, f.y_m) if f is not None else self.region.centroid.coords[0]
+            target = (f.x_m, f.y_m) if f is not None else self._centroid
         else:
             self.route.advance(pos)
-            target = self.route.target or self.region.centroid.coords[0]
+            target = self.route.target or self._centroid
         mc = self.cfg.macready_mps if s.alt_m > self.cfg.thresholds.z_m else 0.0
         v = self.polar.speed_to_fly_mps(mc, netto_mps=min(self._netto_mps, 0.0))
         return Command(
@@ -318,9 +324,8 @@ class Pilot:
         return (h[-1] - h[0]) / (len(h) - 1), full
 
     def _situation(self, s: GliderState) -> Situation:
-        p = Point(s.x_m, s.y_m)
-        inside = self.region.contains(p)
-        well_inside = self.region.buffer(-self.cfg.roi_safe_margin_m).contains(p)
+        inside = bool(contains_xy(self._inside, s.x_m, s.y_m))
+        well_inside = bool(contains_xy(self._well_inside, s.x_m, s.y_m))
         climb, full = self._climb_avg()
         in_state = s.t_s - self.state_since_s
         full = full and in_state >= self.cfg.thresholds.weak_window_s

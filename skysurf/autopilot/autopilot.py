@@ -8,7 +8,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from skysurf.autopilot.modes import FlightMode, LateralMode, channel_modes
 from skysurf.fdm.glider import Glider
@@ -46,8 +46,7 @@ OUTPUTS = (
 )
 
 
-@dataclass(frozen=True)
-class Setpoints:
+class Setpoints(NamedTuple):
     """What guidance asks of the autopilot (SI; None leaves a value unchanged)."""
 
     bank_rad: float | None = None

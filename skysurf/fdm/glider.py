@@ -13,6 +13,7 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
+from typing import NamedTuple
 
 import jsbsim
 
@@ -52,8 +53,7 @@ class InitialState:
     flight_path_rad: float = 0.0
 
 
-@dataclass(frozen=True, slots=True)
-class GliderState:
+class GliderState(NamedTuple):
     """A glider's state in SI, local frame (x east, y north, up)."""
 
     t_s: float
@@ -188,6 +188,33 @@ class Glider:
         self._get_r = n["r_radps"].get_raw
         self._get_roll = n["roll_rad"].get_raw
         self._get_pitch = n["pitch_rad"].get_raw
+        # in GliderState's field order
+        self._state_getters = tuple(
+            n[k].get_raw
+            for k in (
+                "t_s",
+                "lon_rad",
+                "lat_rad",
+                "alt_m",
+                "tas_mps",
+                "ve_mps",
+                "vn_mps",
+                "vd_mps",
+                "roll_rad",
+                "pitch_rad",
+                "heading_rad",
+                "p_radps",
+                "q_radps",
+                "r_radps",
+                "alpha_rad",
+                "beta_rad",
+                "throttle_applied",
+                "motor_current_a",
+                "battery_power_w",
+                "battery_used_wh",
+                "battery_soc",
+            )
+        )
         self._set_wn = n["wind_north_mps"].set_raw
         self._set_we = n["wind_east_mps"].set_raw
         self._set_wd = n["wind_down_mps"].set_raw
@@ -316,31 +343,32 @@ class Glider:
         return self._nodes["t_s"].get_raw()
 
     def state(self) -> GliderState:
-        """The full SI state (about 20 node reads; call at guidance rate, not per step)."""
-        n = self._nodes
-        x_m, y_m, alt_m = self.position_m()
+        """The full SI state (about 20 cached-node reads; built positionally because guidance
+        calls it for every glider at guidance_hz)."""
+        g = self._state_getters
+        f = M_PER_FT
         return GliderState(
-            t_s=n["t_s"].get_raw(),
-            x_m=x_m,
-            y_m=y_m,
-            alt_m=alt_m,
-            tas_mps=n["tas_mps"].get_raw() * M_PER_FT,
-            ve_mps=n["ve_mps"].get_raw() * M_PER_FT,
-            vn_mps=n["vn_mps"].get_raw() * M_PER_FT,
-            vu_mps=-n["vd_mps"].get_raw() * M_PER_FT,
-            roll_rad=n["roll_rad"].get_raw(),
-            pitch_rad=n["pitch_rad"].get_raw(),
-            heading_rad=n["heading_rad"].get_raw(),
-            p_radps=n["p_radps"].get_raw(),
-            q_radps=n["q_radps"].get_raw(),
-            r_radps=n["r_radps"].get_raw(),
-            alpha_rad=n["alpha_rad"].get_raw(),
-            beta_rad=n["beta_rad"].get_raw(),
-            throttle=n["throttle_applied"].get_raw(),
-            motor_current_a=n["motor_current_a"].get_raw(),
-            battery_power_w=n["battery_power_w"].get_raw(),
-            battery_used_wh=n["battery_used_wh"].get_raw(),
-            battery_soc=n["battery_soc"].get_raw(),
+            g[0](),
+            (g[1]() - self._lon0_rad) * self._east_m_per_rad,
+            (g[2]() - self._lat0_rad) * self._north_m_per_rad,
+            g[3](),
+            g[4]() * f,
+            g[5]() * f,
+            g[6]() * f,
+            -g[7]() * f,
+            g[8](),
+            g[9](),
+            g[10](),
+            g[11](),
+            g[12](),
+            g[13](),
+            g[14](),
+            g[15](),
+            g[16](),
+            g[17](),
+            g[18](),
+            g[19](),
+            g[20](),
         )
 
     @property

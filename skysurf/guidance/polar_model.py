@@ -7,10 +7,16 @@ at bank phi, n = 1/cos(phi), w(V, phi) = n^1.5 w_straight(V / sqrt(n)).
 
 from __future__ import annotations
 
+import bisect
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
+
+# Speed-to-fly depends on MC and netto only through (MC - netto): tabulated once over this
+# range (m/s) at this step, then interpolated, so guidance pays microseconds per call.
+_STF_RANGE_MPS = (-2.0, 8.0)
+_STF_STEP_MPS = 0.02
 
 
 @dataclass(frozen=True)
@@ -20,12 +26,19 @@ class PolarModel:
     airspeed_mps: tuple[float, ...]
     sink_mps: tuple[float, ...]
     stall_mps: float
+    _stf: tuple[float, ...] = field(init=False, repr=False, compare=False)
 
     def __post_init__(self) -> None:
         if len(self.airspeed_mps) < 3 or len(self.airspeed_mps) != len(self.sink_mps):
             raise ValueError("PolarModel needs at least 3 (airspeed, sink) samples")
         if list(self.airspeed_mps) != sorted(self.airspeed_mps):
             raise ValueError("PolarModel airspeeds must be increasing")
+        v = np.linspace(self.airspeed_mps[0], self.airspeed_mps[-1], 400)
+        w = np.interp(v, self.airspeed_mps, self.sink_mps)
+        lo, hi = _STF_RANGE_MPS
+        m = np.arange(lo, hi + _STF_STEP_MPS / 2, _STF_STEP_MPS)
+        best = v[np.argmin((w[None, :] + m[:, None]) / v[None, :], axis=1)]
+        object.__setattr__(self, "_stf", tuple(float(x) for x in best))
 
     @classmethod
     def from_polar(cls, polar) -> PolarModel:
@@ -34,16 +47,11 @@ class PolarModel:
         return cls(tuple(p[0] for p in pts), tuple(p[1] for p in pts), polar.stall_mps)
 
     def sink_straight_mps(self, tas_mps: float) -> float:
-        """Straight sink; beyond the flown range the end slopes are extended."""
-        v = np.asarray(self.airspeed_mps)
-        w = np.asarray(self.sink_mps)
-        if tas_mps <= v[0]:
-            slope = (w[1] - w[0]) / (v[1] - v[0])
-            return float(w[0] + slope * (tas_mps - v[0]))
-        if tas_mps >= v[-1]:
-            slope = (w[-1] - w[-2]) / (v[-1] - v[-2])
-            return float(w[-1] + slope * (tas_mps - v[-1]))
-        return float(np.interp(tas_mps, v, w))
+        """Straight sink, linear between samples; beyond them the end slopes are extended."""
+        v, w = self.airspeed_mps, self.sink_mps
+        i = bisect.bisect_right(v, tas_mps)
+        i = min(max(i, 1), len(v) - 1)
+        return w[i - 1] + (w[i] - w[i - 1]) * (tas_mps - v[i - 1]) / (v[i] - v[i - 1])
 
     def sink_mps_at(self, tas_mps: float, bank_rad: float = 0.0) -> float:
         """Expected sink at an airspeed and bank (positive down)."""
@@ -54,10 +62,13 @@ class PolarModel:
         """MacCready speed: the airspeed minimising time per distance for an expected climb.
 
         Minimises (sink(V) - netto + MC) / V over the flown speeds; MC = 0 gives best glide.
+        Read from a table over (MC - netto), linearly interpolated.
         """
-        v = np.linspace(self.airspeed_mps[0], self.airspeed_mps[-1], 200)
-        cost = (np.interp(v, self.airspeed_mps, self.sink_mps) - netto_mps + macready_mps) / v
-        return float(v[int(np.argmin(cost))])
+        lo, hi = _STF_RANGE_MPS
+        m = min(max(macready_mps - netto_mps, lo), hi)
+        x = (m - lo) / _STF_STEP_MPS
+        i = min(int(x), len(self._stf) - 2)
+        return self._stf[i] + (self._stf[i + 1] - self._stf[i]) * (x - i)
 
     @property
     def best_glide_mps(self) -> float:

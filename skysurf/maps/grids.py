@@ -392,12 +392,19 @@ class MissionMap:
         if not (math.isfinite(radius_m) and radius_m >= 0.0):
             raise ValueError(f"radius_m must be >= 0, got {radius_m!r}")
         rows, cols = self.grid._window(x_m, y_m, radius_m)
-        dx = self.grid.centres_x[cols][None, :] - x_m
-        dy = self.grid.centres_y[rows][:, None] - y_m
-        hit = dx * dx + dy * dy <= radius_m * radius_m
-        block = self._last_seen[rows, cols]
-        block[hit] = np.maximum(block[hit], float(t_s))
-        return int(hit.sum())
+        # A footprint covers a handful of cells: a plain loop beats numpy's per-call cost.
+        g, seen, r2, t = self.grid, self._last_seen, radius_m * radius_m, float(t_s)
+        half = 0.5 * g.cell_m
+        n = 0
+        for r in range(rows.start, rows.stop):
+            dy = g.y_min_m + (r * g.cell_m + half) - y_m
+            for c in range(cols.start, cols.stop):
+                dx = g.x_min_m + (c * g.cell_m + half) - x_m
+                if dx * dx + dy * dy <= r2:
+                    n += 1
+                    if seen[r, c] < t:
+                        seen[r, c] = t
+        return n
 
     def last_seen_s(self) -> FloatArray:
         """Time each cell was last inside a footprint (``t0_s`` if never), a copy."""

@@ -32,7 +32,7 @@ from __future__ import annotations
 
 import math
 from collections.abc import Callable
-from dataclasses import dataclass
+from typing import NamedTuple
 
 from skysurf.units import G_MPS2
 
@@ -77,8 +77,7 @@ def energy_accel_mps2(
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class VarioReading:
+class VarioReading(NamedTuple):
     """One vario output: energy height E (m), smoothed dE/dt (m/s) and d2E/dt2 (m/s^2)."""
 
     t_s: float
@@ -191,8 +190,7 @@ class TotalEnergyVario:
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True, slots=True)
-class LiftReading:
+class LiftReading(NamedTuple):
     """One detector output: netto (m/s, air-mass vertical speed estimate), whether lift is
     met now (``in_lift``) and whether this reading is the one where it became met
     (``onset``, True once per lift episode)."""

@@ -9,7 +9,7 @@ is checked every tick (it is read anyway); the full envelope guard runs at `chec
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
+from collections.abc import Callable, Sequence
 
 import numpy as np
 
@@ -17,6 +17,8 @@ from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import Glider
 from skysurf.sim.rates import Rates
 from skysurf.world.thermals import ThermalField
+
+MAX_GROUND_SPEED_MPS = 60.0  # bound on how far a glider moves within one advance() call
 
 
 class FlightLoop:
@@ -45,7 +47,7 @@ class FlightLoop:
         self._check_every = rates.wind_hz // check_hz
         self.tick = 0
         self.active = [True] * len(self.gliders)
-        self.updraft_mps = np.zeros(len(self.gliders))
+        self.updraft_mps = np.zeros(len(self.gliders))  # at each glider's last tick
         self._xs = np.zeros(len(self.gliders))
         self._ys = np.zeros(len(self.gliders))
         self._zs = np.zeros(len(self.gliders))
@@ -56,39 +58,53 @@ class FlightLoop:
     def t_s(self) -> float:
         return self.tick / self.rates.wind_hz
 
-    def advance(self, n_ticks: int) -> None:
-        """Run n wind ticks. A glider whose FDM diverges is retired and recorded."""
-        gliders, active = self.gliders, self.active
-        xs, ys, zs = self._xs, self._ys, self._zs
+    def advance(self, n_ticks: int, after_glider: Callable[[int], None] | None = None) -> None:
+        """Run n wind ticks. A glider whose FDM diverges is retired and recorded.
+
+        Glider-major: each glider flies all n ticks before the next one starts (they do
+        not interact within a call; the caller's guidance runs between calls). Per tick its
+        position is read, the field evaluated there (over the thermals within reach of the
+        glider at the call's start, `near_rows`), the wind written and
+        the FDM stepped fdm_hz / wind_hz times. Keeping the Python work between FDM steps
+        small keeps JSBSim's working set in the CPU caches. `after_glider(i)`, if given, runs
+        right after glider i's ticks (the mission runs that glider's guidance there, while
+        its FDM is still warm in the caches).
+        """
+        hz, k, check_every = self.rates.wind_hz, self._k, self._check_every
+        field = self.field
+        updraft = field.updraft_rows_mps
         we, wn = self.wind_en_mps
-        k, hz, check_every = self._k, self.rates.wind_hz, self._check_every
-        updraft = self.field.updraft_mps
-        idx = range(len(gliders))
-        steps = self.fdm_steps
-        for _ in range(n_ticks):
-            for i in idx:
-                if active[i]:
-                    xs[i], ys[i], zs[i] = gliders[i].position_m()
-            w = updraft(xs, ys, self.tick / hz)
-            full_check = self.tick % check_every == 0
-            for i in idx:
-                if not active[i]:
-                    continue
-                g = gliders[i]
+        # thermals that can matter during this call: within reach of the glider's start
+        margin_m = MAX_GROUND_SPEED_MPS * (n_ticks + 1) / hz
+        t0 = self.tick
+        for i, g in enumerate(self.gliders):
+            if not self.active[i]:
+                continue
+            position = g.position_m
+            set_wind = g.set_wind_enu
+            step = g.step
+            x, y, z = position()
+            rows = field.near_rows(x, y, t0 / hz, margin_m)
+            w = 0.0
+            for tick in range(t0, t0 + n_ticks):
+                x, y, z = position()
                 try:
-                    if full_check:
+                    if tick % check_every == 0:
                         g.check()
-                    elif not math.isfinite(zs[i]):
+                    elif not math.isfinite(z):
                         raise FDMDivergedError(g.name, g.time_s, "state is not finite")
                 except FDMDivergedError as exc:
                     self.retire(i, exc)
-                    continue
-                g.set_wind_enu(we, wn, float(w[i]))
-                g.step(k)
-                steps += k
-            self.tick += 1
-        self.updraft_mps = w if n_ticks else self.updraft_mps
-        self.fdm_steps = steps
+                    break
+                w = updraft(rows, x, y, tick / hz) if rows else 0.0
+                set_wind(we, wn, w)
+                step(k)
+                self.fdm_steps += k
+            self._xs[i], self._ys[i], self._zs[i] = x, y, z
+            self.updraft_mps[i] = w
+            if after_glider is not None and self.active[i]:
+                after_glider(i)
+        self.tick = t0 + n_ticks
 
     @property
     def positions_m(self) -> np.ndarray:

@@ -241,12 +241,16 @@ class Mission:
             rec.event(
                 0.0, gr.index + 1, "start", to_state=gr.pilot.state.value, reason="mission start"
             )
+        runs = self.runs
+
+        def guide(i: int) -> None:
+            gr = runs[i]
+            if gr.status == "ok":
+                self._apply(gr, gr.pilot.guidance(gr.glider.state()))
+
         for k in range(n_dec):
             for _ in range(guid_per_dec):
-                self.loop.advance(wind_per_guid)
-                for gr in self.runs:
-                    if gr.status == "ok" and self.loop.active[gr.index]:
-                        self._apply(gr, gr.pilot.guidance(gr.glider.state()))
+                self.loop.advance(wind_per_guid, guide)
             self._decision_tick((k + 1) * dt_dec, dt_dec)
             if progress is not None:
                 progress((k + 1) * dt_dec)
@@ -281,7 +285,7 @@ class Mission:
                 gr.thermal_climb_s += dt_s
             if before is SoarState.ENGINE:
                 gr.engine_s += dt_s
-            lift = float(self.field.updraft_mps([s.x_m], [s.y_m], t_s)[0])
+            lift = self.field.updraft_at_mps(s.x_m, s.y_m, t_s)
             rec.telemetry.append(
                 (
                     t_s,

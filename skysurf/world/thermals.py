@@ -240,6 +240,9 @@ def mature_thermal(
 # --------------------------------------------------------------------------------------------
 
 
+_FAR_S = 30.0  # (r / r_w)^2 beyond which a thermal's updraft is taken as zero
+
+
 class ThermalField:
     """The vertical wind of a set of thermals: the sum of all live thermals' updrafts.
 
@@ -280,6 +283,7 @@ class ThermalField:
         self._cache_hi_s = -math.inf
         self._cache_idx = np.empty(0, dtype=np.intp)
         self._cache_arrays: tuple[FloatArray, ...] = ()
+        self._cache_rows: tuple[tuple[float, ...], ...] = ()
 
     # -- container protocol ------------------------------------------------------------------
     @property
@@ -312,6 +316,18 @@ class ThermalField:
             self._core_mps[idx],
             self._birth_s[idx] * inv_life,
             inv_life,
+        )
+        self._cache_rows = tuple(
+            zip(
+                self._cx_ref_m[idx].tolist(),
+                self._cy_ref_m[idx].tolist(),
+                self._inv_r2[idx].tolist(),
+                self._core_mps[idx].tolist(),
+                self._birth_s[idx].tolist(),
+                self._life_s[idx].tolist(),
+                (math.sqrt(_FAR_S) * self._radius_m[idx]).tolist(),  # reach of the updraft
+                strict=True,
+            )
         )
 
     def live(self, t_s: float) -> list[Thermal]:
@@ -349,6 +365,53 @@ class ThermalField:
         dx += dy
         dx *= inv_r2  # s = r^2 / r_w^2, in place
         return ((np.exp(-dx) * (1.0 - dx)) @ amp).reshape(x.shape)
+
+    def updraft_at_mps(self, x_m: float, y_m: float, t_s: float) -> float:
+        """Vertical wind at one position: the loop's fast path, in plain Python.
+
+        The live set is cached as plain tuples; a thermal farther than sqrt(30) radii is
+        skipped, where its Gedeon term is below 3e-12 of its core (exact for any purpose).
+        Touching little memory matters: heavy work between FDM steps evicts JSBSim's working
+        set from the CPU caches and slows JSBSim itself (measured: about 2x).
+        """
+        if not self._cache_lo_s <= t_s < self._cache_hi_s:
+            self._select(t_s)
+        we, wn = self._wind_en_mps
+        total = 0.0
+        for cx, cy, inv_r2, core, birth, life, _reach in self._cache_rows:
+            dx = x_m - cx - we * t_s
+            dy = y_m - cy - wn * t_s
+            s = (dx * dx + dy * dy) * inv_r2
+            if s < _FAR_S:
+                total += _tau_scalar(t_s - birth, life) * core * math.exp(-s) * (1.0 - s)
+        return total
+
+    def near_rows(self, x_m: float, y_m: float, t_s: float, margin_m: float) -> tuple:
+        """Live thermals whose updraft can reach within `margin_m` of a point (for a short
+        window of `updraft_rows_mps` calls): beyond sqrt(30) radii plus the margin a
+        thermal contributes nothing. A thermal born inside the window starts at tau = 0."""
+        if not self._cache_lo_s <= t_s < self._cache_hi_s:
+            self._select(t_s)
+        we, wn = self._wind_en_mps
+        x = x_m - we * t_s
+        y = y_m - wn * t_s
+        return tuple(
+            row
+            for row in self._cache_rows
+            if (x - row[0]) ** 2 + (y - row[1]) ** 2 < (row[6] + margin_m) ** 2
+        )
+
+    def updraft_rows_mps(self, rows: tuple, x_m: float, y_m: float, t_s: float) -> float:
+        """`updraft_at_mps` restricted to `rows` from `near_rows`."""
+        we, wn = self._wind_en_mps
+        total = 0.0
+        for cx, cy, inv_r2, core, birth, life, _reach in rows:
+            dx = x_m - cx - we * t_s
+            dy = y_m - cy - wn * t_s
+            s = (dx * dx + dy * dy) * inv_r2
+            if s < _FAR_S:
+                total += _tau_scalar(t_s - birth, life) * core * math.exp(-s) * (1.0 - s)
+        return total
 
     def updraft_scalar_mps(self, x_m: float, y_m: float, t_s: float) -> float:
         """Plain-Python reference of ``updraft_mps`` at one position (used by tests)."""
