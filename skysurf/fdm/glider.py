@@ -188,6 +188,7 @@ class Glider:
         self._get_r = n["r_radps"].get_raw
         self._get_roll = n["roll_rad"].get_raw
         self._get_pitch = n["pitch_rad"].get_raw
+        self._get_battery = n["battery_used_wh"].get_raw
         # in GliderState's field order
         self._state_getters = tuple(
             n[k].get_raw
@@ -318,7 +319,7 @@ class Glider:
             ALT_RANGE_M[0] <= alt_m <= ALT_RANGE_M[1]
             and tas_fps <= _MAX_TAS_FPS
             and rates <= _MAX_RATE_SQ
-            and math.isfinite(self._get_roll() + self._get_pitch())
+            and math.isfinite(self._get_roll() + self._get_pitch() + self._get_battery())
         ):
             return
         raise FDMDivergedError(self.name, self.time_s, self._divergence_reason())

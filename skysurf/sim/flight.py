@@ -1,20 +1,20 @@
 """Fly a set of gliders through a thermal field: the inner two rates of the multi-rate loop.
 
-Per wind tick (`wind_hz`): read every glider's position, evaluate the field once for all of
-them (one vectorised call), write each glider's air-mass wind, then step each FDM
-`fdm_hz / wind_hz` times. The wind is held between evaluations. Finiteness of the position
-is checked every tick (it is read anyway); the full envelope guard runs at `check_hz`.
+Per wind tick (`wind_hz`) and glider: read its position, evaluate the field there, write its
+air-mass wind, step its FDM `fdm_hz / wind_hz` times; the wind is held in between. Gliders
+are independent within one `advance` call, so each flies all of the call's ticks in turn.
+The altitude is range-checked every tick (it is read anyway, and NaN fails the check); the
+full envelope guard runs after each glider's ticks, before guidance reads its state.
 """
 
 from __future__ import annotations
 
-import math
 from collections.abc import Callable, Sequence
 
 import numpy as np
 
 from skysurf.errors import FDMDivergedError
-from skysurf.fdm.glider import Glider
+from skysurf.fdm.glider import ALT_RANGE_M, Glider
 from skysurf.sim.rates import Rates
 from skysurf.world.thermals import ThermalField
 
@@ -31,20 +31,16 @@ class FlightLoop:
         rates: Rates | None = None,
         *,
         horizontal_wind_en_mps: tuple[float, float] = (0.0, 0.0),
-        check_hz: int = 10,
     ):
         rates = rates or Rates()
         for g in gliders:
             if g.fdm_hz != rates.fdm_hz:
                 raise ValueError(f"{g.name}: fdm_hz {g.fdm_hz} differs from the loop's")
-        if rates.wind_hz % check_hz:
-            raise ValueError(f"check_hz={check_hz} must divide wind_hz={rates.wind_hz}")
         self.gliders = list(gliders)
         self.field = field
         self.rates = rates
         self.wind_en_mps = horizontal_wind_en_mps
         self._k = rates.fdm_steps_per_wind
-        self._check_every = rates.wind_hz // check_hz
         self.tick = 0
         self.active = [True] * len(self.gliders)
         self.updraft_mps = np.zeros(len(self.gliders))  # at each glider's last tick
@@ -70,7 +66,8 @@ class FlightLoop:
         right after glider i's ticks (the mission runs that glider's guidance there, while
         its FDM is still warm in the caches).
         """
-        hz, k, check_every = self.rates.wind_hz, self._k, self._check_every
+        hz, k = self.rates.wind_hz, self._k
+        alt_lo, alt_hi = ALT_RANGE_M
         field = self.field
         updraft = field.updraft_rows_mps
         we, wn = self.wind_en_mps
@@ -86,20 +83,18 @@ class FlightLoop:
             x, y, z = position()
             rows = field.near_rows(x, y, t0 / hz, margin_m)
             w = 0.0
-            for tick in range(t0, t0 + n_ticks):
-                x, y, z = position()
-                try:
-                    if tick % check_every == 0:
-                        g.check()
-                    elif not math.isfinite(z):
-                        raise FDMDivergedError(g.name, g.time_s, "state is not finite")
-                except FDMDivergedError as exc:
-                    self.retire(i, exc)
-                    break
-                w = updraft(rows, x, y, tick / hz) if rows else 0.0
-                set_wind(we, wn, w)
-                step(k)
-                self.fdm_steps += k
+            try:
+                for tick in range(t0, t0 + n_ticks):
+                    x, y, z = position()
+                    if not alt_lo <= z <= alt_hi:  # also false for NaN
+                        raise FDMDivergedError(g.name, g.time_s, f"altitude {z:.3g} m")
+                    w = updraft(rows, x, y, tick / hz) if rows else 0.0
+                    set_wind(we, wn, w)
+                    step(k)
+                    self.fdm_steps += k
+                g.check()  # the full envelope guard, before anyone reads this state
+            except FDMDivergedError as exc:
+                self.retire(i, exc)
             self._xs[i], self._ys[i], self._zs[i] = x, y, z
             self.updraft_mps[i] = w
             if after_glider is not None and self.active[i]:

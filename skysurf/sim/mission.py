@@ -275,7 +275,7 @@ class Mission:
             pilot = gr.pilot
             before = pilot.state
             for tr in pilot.decide(s, cam):
-                self._on_transition(gr, tr, s)
+                self._on_transition(gr, tr, s, t_s)
             for tid in cam.target_ids:
                 rec.detections.append((t_s, gid, tid))
                 if tid not in gr.targets_seen:
@@ -316,25 +316,26 @@ class Mission:
                 gr.status, gr.ended_at_s = "battery_reserve", t_s
                 self.loop.retire_quietly(gr.index)
 
-    def _on_transition(self, gr: GliderRun, tr, s) -> None:
+    def _on_transition(self, gr: GliderRun, tr, s, t_s: float) -> None:
+        """Log a transition at the decision tick's exact time, with its derived events."""
         rec, gid = self.recorder, gr.index + 1
-        rec.event(tr.t_s, gid, "state", tr.reason, tr.from_state.value, tr.to_state.value)
+        rec.event(t_s, gid, "state", tr.reason, tr.from_state.value, tr.to_state.value)
         if tr.to_state is SoarState.FIRST_TURN:
-            tid = self._true_thermal(s.x_m, s.y_m, tr.t_s)
+            tid = self._true_thermal(s.x_m, s.y_m, t_s)
             if tid >= 0:
                 gr.updrafts_detected.add(tid)
-            rec.event(tr.t_s, gid, "thermal_entered", thermal_id=tid, reason=tr.reason)
+            rec.event(t_s, gid, "thermal_entered", thermal_id=tid, reason=tr.reason)
         if tr.to_state is SoarState.EXPLOIT:
-            tid = self._true_thermal(s.x_m, s.y_m, tr.t_s)
+            tid = self._true_thermal(s.x_m, s.y_m, t_s)
             if tid >= 0:
                 gr.updrafts_exploited.add(tid)
                 gr.updrafts_detected.add(tid)
         if tr.from_state in SOARING and tr.to_state not in SOARING:
-            rec.event(tr.t_s, gid, "thermal_exited", reason=tr.reason)
+            rec.event(t_s, gid, "thermal_exited", reason=tr.reason)
         if tr.to_state is SoarState.ENGINE:
-            rec.event(tr.t_s, gid, "motor_on", reason=tr.reason)
+            rec.event(t_s, gid, "motor_on", reason=tr.reason)
         if tr.from_state is SoarState.ENGINE:
-            rec.event(tr.t_s, gid, "motor_off", reason=tr.reason)
+            rec.event(t_s, gid, "motor_off", reason=tr.reason)
 
     # ---- results -----------------------------------------------------------------------
     def _result(self, wall_s: float) -> MissionResult:

@@ -118,3 +118,18 @@ def test_absurd_state_raises_typed_divergence():
             g.step(12)
             g.check()
     assert err.value.name == "g1"
+
+
+def test_battery_ignores_a_garbage_motor_current_while_the_motor_is_off():
+    """JSBSim's brushless motor leaves its current uninitialised before propulsion first runs;
+    the battery system must not integrate it (it once made NaN batteries, order-dependently)."""
+    g = Glider(AIRCRAFT)
+    g.reset(InitialState(alt_m=500.0, tas_mps=10.0))
+    g.set("propulsion/engine[0]/current-amperes", math.nan)  # what uninitialised memory may hold
+    g.step(1)
+    s = g.state()
+    assert s.battery_used_wh == 0.0 and s.battery_soc == 1.0
+    g.check()  # and the guard treats a NaN battery as divergence:
+    g.set("electrical/battery/energy-used-wh", math.nan)
+    with pytest.raises(FDMDivergedError):
+        g.check()

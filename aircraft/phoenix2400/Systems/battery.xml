@@ -21,6 +21,12 @@
   propulsion model, so it integrates the power of the previous pass (the throttle kept in
   fcs/throttle-applied-norm and the current that propulsion computed from it). The
   integrator is JSBSim's trapezoidal one, scaled from joules to watt-hours.
+
+  The power is computed only while the throttle is above 0 (at 0 the motor's voltage is 0).
+  This matters beyond physics: JSBSim 1.3.3's brushless_dc_motor leaves its current
+  uninitialised until propulsion first runs, and this system runs before it on the first
+  pass; 0 * (garbage that happens to be NaN) would poison the integrator for the whole run
+  (seen as an order-dependent NaN battery in skysurf's tests).
 -->
 <system name="battery">
   <property value="50.0"> electrical/battery/capacity-wh </property>
@@ -31,11 +37,15 @@
   <channel name="battery">
     <fcs_function name="electrical/battery/power">
       <function>
-        <product>
-          <property> electrical/battery/volts </property>
-          <property> fcs/throttle-applied-norm </property>
-          <abs> <property> propulsion/engine[0]/current-amperes </property> </abs>
-        </product>
+        <ifthen>
+          <gt> <property> fcs/throttle-applied-norm </property> <value> 0 </value> </gt>
+          <product>
+            <property> electrical/battery/volts </property>
+            <property> fcs/throttle-applied-norm </property>
+            <abs> <property> propulsion/engine[0]/current-amperes </property> </abs>
+          </product>
+          <value> 0 </value>
+        </ifthen>
       </function>
       <output> electrical/battery/power-w </output>
     </fcs_function>

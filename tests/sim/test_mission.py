@@ -1,0 +1,203 @@
+"""Missions flown end to end in JSBSim: soaring, the motor, determinism, faults, the run folder."""
+
+from __future__ import annotations
+
+import json
+import math
+
+import pandas as pd
+import pytest
+
+from skysurf.config.loader import bundled_scenarios_dir, load_scenario, scenario_with
+from skysurf.fdm.glider import Glider
+from skysurf.sim.mission import Mission
+
+SCEN = bundled_scenarios_dir()
+
+
+def fly(scenario, path=None):
+    m = Mission(scenario, path)
+    return m, m.run()
+
+
+def test_one_strong_thermal_is_met_evaluated_exploited_and_climbed_to_z_max():
+    sc = load_scenario(SCEN / "one_thermal.toml")
+    _, r = fly(sc)
+    ev = r.frames["events"]
+    states = ev[ev.kind == "state"][["t_s", "from_state", "to_state", "reason"]]
+    seq = list(zip(states.from_state, states.to_state, strict=True))
+    assert seq[:3] == [
+        ("follow_coverage", "first_turn"),
+        ("first_turn", "exploit"),
+        ("exploit", "follow_coverage"),
+    ]
+    reasons = list(states.reason)
+    assert "lift met" in reasons[0]
+    assert "w_c" in reasons[1]
+    assert "Z_max" in reasons[2]
+    assert all(reasons)  # every transition carries a reason
+    t_exit = states.t_s.iloc[2]
+    tel = r.frames["telemetry"]
+    before_exit = tel[tel.t_s <= t_exit]
+    assert before_exit.alt_m.max() >= sc.soaring.z_max_m - 5.0
+    assert (before_exit.throttle == 0.0).all()  # no motor on the way up
+    assert not (ev.kind == "motor_on").any()
+    g = r.summary["gliders"][0]
+    assert g["updrafts_detected"] == 1 and g["updrafts_exploited"] == 1
+    assert g["thermal_climb_s"] > 200.0 and g["engine_s"] == 0.0
+
+
+def test_no_thermals_cycles_the_motor_between_z_min_and_z(monkeypatch):
+    """The motor runs from Z_min to Z and the battery equals the motor's electrical energy."""
+    energy_j: dict[str, float] = {}
+    step = Glider.step
+
+    def metered(self, n=1):
+        volts = self.get("electrical/battery/volts")
+        for _ in range(n):
+            step(self, 1)
+            s_thr = self.get("fcs/throttle-applied-norm")
+            amps = abs(self.get("propulsion/engine[0]/current-amperes"))
+            energy_j[self.name] = energy_j.get(self.name, 0.0) + volts * s_thr * amps * self.dt_s
+
+    monkeypatch.setattr(Glider, "step", metered)
+    sc = load_scenario(SCEN / "no_thermals.toml")
+    _, r = fly(sc)
+    ev = r.frames["events"]
+    on, off = ev[ev.kind == "motor_on"], ev[ev.kind == "motor_off"]
+    assert len(on) >= 2 and len(off) >= 2
+    tel = r.frames["telemetry"]
+    for t_on in on.t_s:
+        alt = tel.loc[tel.t_s == t_on, "alt_m"].iloc[0]
+        assert alt <= sc.soaring.z_min_m + 2.0
+    for t_off in off.t_s:
+        alt = tel.loc[tel.t_s == t_off, "alt_m"].iloc[0]
+        assert alt >= sc.soaring.z_m - 2.0
+    flying = tel[tel.t_s > on.t_s.iloc[0]]
+    assert flying.alt_m.min() > sc.soaring.z_min_m - 25.0  # the floor holds
+    used_wh = r.summary["gliders"][0]["battery_used_wh"]
+    assert used_wh > 1.0
+    assert used_wh == pytest.approx(energy_j["glider-1"] / 3600.0, rel=0.01)
+
+
+def _quick(**kw):
+    return scenario_with(load_scenario(SCEN / "quick.toml"), duration_h=0.1, **kw)
+
+
+def test_same_seed_same_run_bit_for_bit():
+    _, a = fly(_quick(seed=5))
+    _, b = fly(_quick(seed=5))
+    assert [g["status"] for g in a.summary["gliders"]] == ["ok", "ok"], a.summary["gliders"]
+    for name in ("telemetry", "events", "detections", "maps"):
+        pd.testing.assert_frame_equal(a.frames[name], b.frames[name])
+    sa = {k: v for k, v in a.summary.items() if k != "wall_s"}
+    sb = {k: v for k, v in b.summary.items() if k != "wall_s"}
+    assert sa == sb
+
+
+def test_different_seed_changes_world_and_adding_a_glider_does_not():
+    m1, _ = Mission(_quick(seed=5)), None
+    m2 = Mission(_quick(seed=6))
+    m3 = Mission(_quick(seed=5, gliders=3))
+    assert m1.thermals != m2.thermals and m1.targets != m2.targets
+    assert m1.thermals == m3.thermals and m1.targets == m3.targets
+
+
+def test_a_diverging_glider_is_retired_and_the_run_finishes(monkeypatch, tmp_path):
+    """Force glider 2's FDM out of the envelope with an absurd air-mass wind after 30 s."""
+    sc = _quick(seed=2)
+    m = Mission(sc)
+    victim = m.runs[1].glider
+    set_wind = victim.set_wind_enu
+
+    def absurd(east, north, up):
+        set_wind(east, north, up + (1e5 if victim.time_s > 30.0 else 0.0))
+
+    monkeypatch.setattr(victim, "set_wind_enu", absurd)
+    r = m.run()
+    g = {x["id"]: x for x in r.summary["gliders"]}
+    assert g[2]["status"] == "diverged" and g[2]["ended_at_s"] > 30.0
+    assert g[1]["status"] == "ok"
+    assert r.summary["status"] == "degraded"
+    ev = r.frames["events"]
+    assert ((ev.kind == "fault") & (ev.glider_id == 2)).any()
+    tel = r.frames["telemetry"]
+    assert tel[tel.glider_id == 1].t_s.max() == pytest.approx(sc.duration_s)
+    from skysurf.config.loader import dump_scenario
+    from skysurf.sim.run import write_run
+
+    out = write_run(m, r, tmp_path / "run", dump_scenario(sc), pd.Timestamp.now("UTC"))
+    for f in (
+        "scenario.toml",
+        "manifest.json",
+        "telemetry.parquet",
+        "events.parquet",
+        "world.parquet",
+        "maps.parquet",
+        "summary.json",
+    ):
+        assert (out / f).is_file()
+    assert json.loads((out / "summary.json").read_text())["status"] == "degraded"
+
+
+def test_run_folder_contract(tmp_path):
+    from skysurf.cli import main
+
+    out = tmp_path / "run"
+    assert (
+        main(
+            ["run", str(SCEN / "quick.toml"), "--duration-h", "0.05", "--out", str(out), "--quiet"]
+        )
+        == 0
+    )
+    s = json.loads((out / "summary.json").read_text())
+    for key in (
+        "status",
+        "scenario",
+        "strategy",
+        "seed",
+        "n_gliders",
+        "duration_s",
+        "fdm_hz",
+        "fdm_steps",
+        "wall_s",
+        "updrafts_spawned",
+        "targets_spawned",
+        "F1",
+        "F2",
+        "F3",
+        "targets_detected_unique",
+        "updrafts_detected",
+        "updrafts_exploited",
+        "gliders",
+    ):
+        assert key in s
+    assert s["fdm_steps"] == s["n_gliders"] * round(s["duration_s"] * s["fdm_hz"])
+    for key in (
+        "id",
+        "status",
+        "airborne_s",
+        "thermal_climb_s",
+        "engine_s",
+        "battery_used_wh",
+        "battery_remaining_frac",
+        "updrafts_detected",
+        "updrafts_exploited",
+        "targets_detected_unique",
+    ):
+        assert key in s["gliders"][0]
+    world = pd.read_parquet(out / "world.parquet")
+    assert set(world.kind) <= {"thermal", "target"} and len(world) >= s["updrafts_spawned"]
+    tel = pd.read_parquet(out / "telemetry.parquet")
+    for _, one in tel.groupby("glider_id"):
+        assert math.isclose(one.t_s.diff().dropna().min(), 1.0)
+    manifest = json.loads((out / "manifest.json").read_text())
+    assert manifest["seed"] == s["seed"] and manifest["aircraft_sha256"]
+    resolved = load_scenario(out / "scenario.toml")
+    assert resolved.duration_h == pytest.approx(0.05)
+
+
+def test_zero_knowledge_keeps_no_lift_map():
+    m = Mission(_quick(seed=5, strategy="zero-knowledge"))
+    m.run()
+    assert all(not gr.pilot.cfg.uses_maps for gr in m.runs)
