@@ -1,0 +1,101 @@
+"""Bad scenarios through the CLI: one line naming the file and the key, exit 2, no traceback."""
+
+from __future__ import annotations
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from skysurf.config.loader import bundled_scenarios_dir
+
+QUICK = (bundled_scenarios_dir() / "quick.toml").read_text()
+
+
+def cli(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "skysurf", *args], capture_output=True, text=True, timeout=300
+    )
+
+
+def write(tmp_path: Path, name: str, text: str) -> Path:
+    p = tmp_path / f"{name}.toml"
+    p.write_text(text)
+    return p
+
+
+def one_line_error(r: subprocess.CompletedProcess, path: Path, key: str) -> None:
+    assert r.returncode == 2, (r.stdout, r.stderr)
+    assert r.stdout == ""
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "Traceback" not in r.stderr
+    assert str(path) in lines[0] and key in lines[0], lines[0]
+
+
+@pytest.mark.parametrize("command", ["validate", "run"])
+@pytest.mark.parametrize(
+    ("name", "text", "key"),
+    [
+        ("unknown_key", QUICK + "\nbogus_key = 3\n", "bogus_key"),
+        ("string_number", QUICK.replace("duration_h = ", 'duration_h = "six" # ', 1), "duration_h"),
+        (
+            "z_order",
+            QUICK + "\n[soaring]\nz_min_m = 1200.0\n"
+            if "[soaring]" not in QUICK
+            else QUICK.replace("[soaring]", "[soaring]\nz_min_m = 1200.0", 1),
+            "z_min_m",
+        ),
+        (
+            "negative_radius",
+            QUICK + "\n[[thermals.fixed]]\nx_m = 500.0\ny_m = 500.0\n"
+            "radius_m = -40.0\ncore_mps = 2.0\nmature = true\n",
+            "radius_m",
+        ),
+        (
+            "outside_roi",
+            QUICK.replace(
+                "[gliders]",
+                "[gliders]\nstart = [{ x_m = 9000.0, y_m = 500.0 }, { x_m = 500.0, y_m = 500.0 }]",
+                1,
+            ),
+            "gliders.start",
+        ),
+    ],
+)
+def test_bad_scenario(tmp_path, command, name, text, key):
+    path = write(tmp_path, name, text)
+    extra = ["--quiet", "--out", str(tmp_path / "out")] if command == "run" else []
+    r = cli(command, str(path), *extra)
+    one_line_error(r, path, key)
+    assert not (tmp_path / "out").exists()  # nothing half-written
+
+
+def test_missing_scenario_file(tmp_path):
+    path = tmp_path / "nope.toml"
+    r = cli("validate", str(path))
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert r.stderr.strip().splitlines() == [r.stderr.strip()]
+    assert str(path) in r.stderr and "not found" in r.stderr
+
+
+def test_strategy_not_available_yet_is_a_clean_error(tmp_path):
+    r = cli(
+        "run",
+        str(bundled_scenarios_dir() / "quick.toml"),
+        "--strategy",
+        "proposed",
+        "--out",
+        str(tmp_path / "o"),
+        "--quiet",
+    )
+    assert r.returncode == 2 and "Traceback" not in r.stderr
+    assert "strategy" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+
+
+def test_validate_accepts_every_bundled_scenario():
+    for path in sorted(bundled_scenarios_dir().glob("*.toml")):
+        r = cli("validate", str(path))
+        assert r.returncode == 0, r.stderr
+        assert "ok" in r.stdout
