@@ -252,8 +252,8 @@ class Pilot:
                 Setpoints(airspeed_mps=v, heading_rad=heading),
             )
         # navigation: glide to the target at the MacCready speed
-        if st is SoarState.MAINTAIN_SAFETY:
-            target = self._centroid
+        if st is SoarState.MAINTAIN_SAFETY:  # back in via the route (inside by construction)
+            target = self.route.target or self._centroid
         elif st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
             target = (f.x_m, f.y_m) if f is not None else self._centroid
