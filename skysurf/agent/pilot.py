@@ -60,6 +60,8 @@ class PilotConfig:
     roi_margin_m: float = 0.0
     roi_safe_margin_m: float = 200.0
     explore_points: int = 6
+    tau_t_s: float = 30.0  # a target is monitored for tau_t after its first detection
+    delta_t_s: float = 10.0  # and its map entry is refreshed at most every delta_t
 
 
 class Command(NamedTuple):
@@ -134,6 +136,7 @@ class Pilot:
         self._target_feature: int | None = None
         self._core_radius_m = config.thermal_radius_guess_m
         self._last_w_c: float | None = None
+        self._target_times: dict[int, tuple[float, float]] = {}
         self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
         self._inside = region.buffer(-config.roi_margin_m) if config.roi_margin_m else region
         self._well_inside = region.buffer(-config.roi_safe_margin_m)
@@ -435,7 +438,20 @@ class Pilot:
 
     # ---- targets -----------------------------------------------------------------------
     def _sense_targets(self, s: GliderState, camera) -> None:
-        """Record what the camera saw in the mission map (Alg. 1 lines 11-13)."""
+        """Record what the camera saw in the mission map, with Alg. 1's rules (lines 11-13):
+        a target in view updates the map when at least delta_t has passed since its last
+        update and at most tau_t since it was first detected (a new target always does)."""
         self.mission_map.record_footprint(s.x_m, s.y_m, camera.radius_m, s.t_s)
+        t = s.t_s
         for tid, (x, y) in zip(camera.target_ids, camera.positions, strict=True):
-            self.mission_map.record_detection(tid, x, y, s.t_s, 1.0)
+            first, last = self._target_times.get(tid, (None, None))
+            if first is None:
+                self._target_times[tid] = (t, t)
+                self.mission_map.record_detection(tid, x, y, t, 1.0)
+            elif t - last >= self.cfg.delta_t_s and t - first <= self.cfg.tau_t_s:
+                self._target_times[tid] = (first, t)
+                self.mission_map.record_detection(tid, x, y, t, t - last)
+
+    def mission_map_updates(self, target_id: int) -> tuple[float, float] | None:
+        """(first detection, last map update) of a target, or None if never seen."""
+        return self._target_times.get(target_id)

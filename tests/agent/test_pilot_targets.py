@@ -1,0 +1,35 @@
+"""Alg. 1's target rules in the pilot: update every delta_t, only within tau_t of first sight."""
+
+from __future__ import annotations
+
+import numpy as np
+from shapely.geometry import box
+
+from skysurf.agent.pilot import Pilot, PilotConfig
+from skysurf.fdm.glider import GliderState
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.sensors.camera import CameraObservation
+
+POLAR = PolarModel((7.0, 8.0, 10.0, 12.0), (0.48, 0.50, 0.68, 1.05), 6.8)
+
+
+def state(t_s: float) -> GliderState:
+    return GliderState(t_s, 500.0, 500.0, 500.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
+
+
+def test_target_updates_follow_delta_t_and_tau_t():
+    p = Pilot(
+        1,
+        PilotConfig(tau_t_s=30.0, delta_t_s=10.0),
+        POLAR,
+        box(0, 0, 2000, 2000),
+        np.random.default_rng(0),
+    )
+    updates = []
+    for t in range(1, 61):
+        cam = CameraObservation(float(t), 280.0, (7,), ((520.0, 510.0),))
+        p._sense_targets(state(float(t)), cam)
+        updates.append(p.mission_map_updates(7)[1])
+    assert sorted(set(updates)) == [1.0, 11.0, 21.0, 31.0]  # every 10 s, none after tau_t
+    assert p.mission_map.monitored_s(7) == 31.0
+    assert 7 in p.mission_map.detected_ids
