@@ -296,6 +296,7 @@ class Mission:
                     s.tas_mps,
                     s.vu_mps,
                     s.roll_rad,
+                    s.pitch_rad,
                     s.heading_rad,
                     pilot.state.value,
                     pilot.task.value,

@@ -22,6 +22,7 @@ TELEMETRY_COLUMNS = (
     "tas_mps",
     "vu_mps",
     "roll_rad",
+    "pitch_rad",
     "heading_rad",
     "state",
     "task",
