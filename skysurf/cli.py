@@ -93,7 +93,38 @@ def _cmd_run(args: argparse.Namespace) -> int:
         bar.close()
     write_run(mission, result, out, dump_scenario(scenario), started)
     _say(summary_table(result.summary))
+    if args.report:
+        from skysurf.analysis.report import write_report
+
+        _say(f"report: {write_report(out)}")
     _say(f"run folder: {out}")
+    return 0
+
+
+def _run_dir(path: str):
+    from pathlib import Path
+
+    from skysurf.errors import InputError
+
+    d = Path(path)
+    if not (d / "summary.json").is_file():
+        raise InputError(d, "not a finished run folder (no summary.json)")
+    return d
+
+
+def _cmd_replay(args: argparse.Namespace) -> int:
+    from skysurf.analysis.replay import write_acmi, write_kml
+
+    d = _run_dir(args.run_dir)
+    out = write_acmi(d) if args.format == "acmi" else write_kml(d)
+    _say(f"{args.format}: {out}")
+    return 0
+
+
+def _cmd_report(args: argparse.Namespace) -> int:
+    from skysurf.analysis.report import write_report
+
+    _say(f"report: {write_report(_run_dir(args.run_dir))}")
     return 0
 
 
@@ -172,7 +203,17 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
     run.add_argument("--out", metavar="DIR", default=None, help="run folder")
     run.add_argument("--quiet", action="store_true", help="no progress bar")
+    run.add_argument("--report", action="store_true", help="add the report to the run folder")
     run.set_defaults(func=_cmd_run)
+
+    rep = sub.add_parser("replay", help="write a Tacview ACMI or KML file into a run folder")
+    rep.add_argument("run_dir", help="run folder")
+    rep.add_argument("--format", choices=["acmi", "kml"], default="acmi")
+    rep.set_defaults(func=_cmd_replay)
+
+    rpt = sub.add_parser("report", help="write figures and a page into a run folder")
+    rpt.add_argument("run_dir", help="run folder")
+    rpt.set_defaults(func=_cmd_report)
 
     val = sub.add_parser("validate", help="check a scenario file without flying it")
     val.add_argument("scenario", help="scenario TOML file")

@@ -29,6 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from skysurf.world._checks import check_finite as _check_finite
+
 __all__ = [
     "Target",
     "TargetField",
@@ -38,16 +40,6 @@ __all__ = [
 
 FloatArray = NDArray[np.float64]
 IdArray = NDArray[np.int64]
-
-
-def _check_finite(owner: str, **values: object) -> None:
-    for name, value in values.items():
-        try:
-            ok = math.isfinite(float(value))  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            ok = False
-        if not ok:
-            raise ValueError(f"{owner}.{name} must be a finite number, got {value!r}")
 
 
 # --------------------------------------------------------------------------------------------

@@ -31,6 +31,8 @@ from types import MappingProxyType
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
+from skysurf.world._checks import check_finite as _check_finite
+
 __all__ = [
     "PHASE_FRACTIONS",
     "HeldField",
@@ -136,16 +138,6 @@ def _tau_scalar(age_s: float, life_s: float) -> float:
 # --------------------------------------------------------------------------------------------
 # One thermal
 # --------------------------------------------------------------------------------------------
-
-
-def _check_finite(owner: str, **values: object) -> None:
-    for name, value in values.items():
-        try:
-            ok = math.isfinite(float(value))  # type: ignore[arg-type]
-        except (TypeError, ValueError):
-            ok = False
-        if not ok:
-            raise ValueError(f"{owner}.{name} must be a finite number, got {value!r}")
 
 
 @dataclass(frozen=True)
@@ -376,15 +368,7 @@ class ThermalField:
         """
         if not self._cache_lo_s <= t_s < self._cache_hi_s:
             self._select(t_s)
-        we, wn = self._wind_en_mps
-        total = 0.0
-        for cx, cy, inv_r2, core, birth, life, _reach in self._cache_rows:
-            dx = x_m - cx - we * t_s
-            dy = y_m - cy - wn * t_s
-            s = (dx * dx + dy * dy) * inv_r2
-            if s < _FAR_S:
-                total += _tau_scalar(t_s - birth, life) * core * math.exp(-s) * (1.0 - s)
-        return total
+        return self.updraft_rows_mps(self._cache_rows, x_m, y_m, t_s)
 
     def near_rows(self, x_m: float, y_m: float, t_s: float, margin_m: float) -> tuple:
         """Live thermals whose updraft can reach within `margin_m` of a point (for a short
