@@ -389,17 +389,30 @@ class Pilot:
             )
             if self.cfg.uses_maps:
                 self.lift_prob.record_lift(x, y, s.t_s)
-            if to not in (SoarState.EXPLOIT, SoarState.CHASE_LIFT):
+            if fid is None:
+                pass
+            elif to not in (SoarState.EXPLOIT, SoarState.CHASE_LIFT):
                 self.lift_map.mark_rejected(fid, s.t_s)
             else:
                 self.lift_map.mark_entered(fid, s.t_s)
                 self._target_feature = fid
-        if self.state is SoarState.EXPLOIT and self._target_feature is not None:
+        if self.state is SoarState.EXPLOIT:
             climb, _ = self._climb_avg()
-            self.lift_map.update_strength(self._target_feature, climb, s.t_s)
-            self.lift_map.mark_entered(self._target_feature, s.t_s)
-        if self.state is SoarState.SEARCHING_ORBIT and self._target_feature is not None:
-            self.lift_map.mark_rejected(self._target_feature, s.t_s)
+            fid = self._target_feature
+            if fid is not None and self.lift_map.get(fid) is not None:
+                self.lift_map.update_strength(fid, climb, s.t_s)
+                self.lift_map.mark_entered(fid, s.t_s)
+            else:
+                # a climb longer than c_max outlives its map entry (Eq. decay ages features
+                # from their first sighting): the thermal is still here, so map it afresh
+                fid = self.lift_map.add(s.x_m, s.y_m, climb, self._core_radius_m, s.t_s)
+                if fid is not None:
+                    self.lift_map.mark_entered(fid, s.t_s)
+            self._target_feature = fid
+        fid = self._target_feature
+        searched = self.state is SoarState.SEARCHING_ORBIT and fid is not None
+        if searched and self.lift_map.get(fid) is not None:
+            self.lift_map.mark_rejected(fid, s.t_s)
         if to in NAVIGATION and to is not SoarState.GO_TO_MAPPED_LIFT:
             self._target_feature = (
                 None if to is not SoarState.GO_TO_MAPPED_LIFT else self._target_feature

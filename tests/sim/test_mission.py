@@ -201,3 +201,18 @@ def test_zero_knowledge_keeps_no_lift_map():
     m = Mission(_quick(seed=5, strategy="zero-knowledge"))
     m.run()
     assert all(not gr.pilot.cfg.uses_maps for gr in m.runs)
+
+
+def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
+    """Eq. decay ages a feature from its first sighting: with c_max shorter than the climb,
+    the feature decays mid-exploit; leaving the climb must map the thermal afresh."""
+    from skysurf.config.loader import parse_scenario
+
+    data = load_scenario(SCEN / "one_thermal.toml").model_dump()
+    data["soaring"]["c_max_s"] = 60.0
+    sc = parse_scenario(data, "short-horizon")
+    m, r = fly(sc)
+    ev = r.frames["events"]
+    assert ((ev.kind == "state") & (ev.to_state == "exploit")).any()
+    assert r.summary["status"] == "ok"
+    assert any(f.strength_mps > 1.0 for f in m.runs[0].pilot.lift_map.features)
