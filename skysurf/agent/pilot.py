@@ -203,15 +203,21 @@ class Pilot:
         reading = self.vario.update(s.t_s, s.tas_mps, s.alt_m)
         e_dot, self._e_ddot = reading.e_dot_mps, reading.e_ddot_mps2
         expected_sink = self.polar.sink_mps_at(s.tas_mps, s.roll_rad)
-        lift = self.detector.update(s.t_s, e_dot + expected_sink)
-        self._netto_mps = lift.netto_mps
-        self._lift_onset = self._lift_onset or lift.onset
+        if s.throttle > 0.0:
+            # the motor's energy is no lift: the vario says nothing while it runs, and the
+            # detector starts afresh once it stops
+            self.detector.reset()
+            self._netto_mps = 0.0
+        else:
+            lift = self.detector.update(s.t_s, e_dot + expected_sink)
+            self._netto_mps = lift.netto_mps
+            self._lift_onset = self._lift_onset or lift.onset
         if self._orbit is not None:
             o = self._orbit
             d = (s.heading_rad - o.last_heading_rad + math.pi) % (2 * math.pi) - math.pi
             o.turned_rad += d
             o.last_heading_rad = s.heading_rad
-            o.samples.append((s.x_m, s.y_m, lift.netto_mps))
+            o.samples.append((s.x_m, s.y_m, self._netto_mps))
         return self._command(s)
 
     def _command(self, s: GliderState) -> Command:

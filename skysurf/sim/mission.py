@@ -63,6 +63,7 @@ class GliderRun:
     updrafts_detected: set[int] = field(default_factory=set)
     updrafts_exploited: set[int] = field(default_factory=set)
     targets_seen: set[int] = field(default_factory=set)
+    thermal_id: int = -1  # the true thermal of the current soaring episode (truth side)
 
 
 @dataclass
@@ -325,6 +326,7 @@ class Mission:
             tid = self._true_thermal(s.x_m, s.y_m, t_s)
             if tid >= 0:
                 gr.updrafts_detected.add(tid)
+            gr.thermal_id = tid
             rec.event(t_s, gid, "thermal_entered", thermal_id=tid, reason=tr.reason)
         if tr.to_state is SoarState.EXPLOIT:
             tid = self._true_thermal(s.x_m, s.y_m, t_s)
@@ -332,7 +334,8 @@ class Mission:
                 gr.updrafts_exploited.add(tid)
                 gr.updrafts_detected.add(tid)
         if tr.from_state in SOARING and tr.to_state not in SOARING:
-            rec.event(t_s, gid, "thermal_exited", reason=tr.reason)
+            rec.event(t_s, gid, "thermal_exited", thermal_id=gr.thermal_id, reason=tr.reason)
+            gr.thermal_id = -1
         if tr.to_state is SoarState.ENGINE:
             rec.event(t_s, gid, "motor_on", reason=tr.reason)
         if tr.from_state is SoarState.ENGINE:

@@ -42,6 +42,9 @@ def test_one_strong_thermal_is_met_evaluated_exploited_and_climbed_to_z_max():
     assert before_exit.alt_m.max() >= sc.soaring.z_max_m - 5.0
     assert (before_exit.throttle == 0.0).all()  # no motor on the way up
     assert not (ev.kind == "motor_on").any()
+    entered = ev[ev.kind == "thermal_entered"].thermal_id.tolist()
+    exited = ev[ev.kind == "thermal_exited"].thermal_id.tolist()
+    assert entered[0] >= 0 and exited[: len(entered)] == entered[: len(exited)]
     g = r.summary["gliders"][0]
     assert g["updrafts_detected"] == 1 and g["updrafts_exploited"] == 1
     assert g["thermal_climb_s"] > 200.0 and g["engine_s"] == 0.0
@@ -73,6 +76,7 @@ def test_no_thermals_cycles_the_motor_between_z_min_and_z(monkeypatch):
     for t_off in off.t_s:
         alt = tel.loc[tel.t_s == t_off, "alt_m"].iloc[0]
         assert alt >= sc.soaring.z_m - 2.0
+    assert (tel[tel.throttle > 0].netto_mps == 0.0).all()  # the motor's energy is no lift
     flying = tel[tel.t_s > on.t_s.iloc[0]]
     assert flying.alt_m.min() > sc.soaring.z_min_m - 25.0  # the floor holds
     used_wh = r.summary["gliders"][0]["battery_used_wh"]
