@@ -46,6 +46,7 @@ class PilotConfig:
     thresholds: Thresholds = field(default_factory=Thresholds)
     guidance_hz: int = 10
     uses_maps: bool = True  # False: the zero-knowledge baseline
+    shares_lift: bool = False  # broadcast lift features (semi-cooperative and up)
     circle_bank_rad: float = math.radians(30.0)
     climb_airspeed_mps: float = 11.0
     macready_mps: float = 0.5
@@ -137,6 +138,7 @@ class Pilot:
         self._core_radius_m = config.thermal_radius_guess_m
         self._last_w_c: float | None = None
         self._target_times: dict[int, tuple[float, float]] = {}
+        self.outbox: list = []  # lift features to broadcast at the next decision tick
         self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
         self._inside = region.buffer(-config.roi_margin_m) if config.roi_margin_m else region
         self._well_inside = region.buffer(-config.roi_safe_margin_m)
@@ -395,6 +397,16 @@ class Pilot:
             )
             if self.cfg.uses_maps:
                 self.lift_prob.record_lift(x, y, s.t_s)
+            if (
+                fid is not None
+                and self.cfg.shares_lift
+                and to
+                in (
+                    SoarState.EXPLOIT,
+                    SoarState.CHASE_LIFT,
+                )
+            ):
+                self.outbox.append(fid)  # share where lift was met and kept
             if fid is None:
                 pass
             elif to not in (SoarState.EXPLOIT, SoarState.CHASE_LIFT):
@@ -415,6 +427,8 @@ class Pilot:
                 if fid is not None:
                     self.lift_map.mark_entered(fid, s.t_s)
             self._target_feature = fid
+            if fid is not None and self.cfg.shares_lift:
+                self.outbox.append(fid)  # the climb's measured strength
         fid = self._target_feature
         searched = self.state is SoarState.SEARCHING_ORBIT and fid is not None
         if searched and self.lift_map.get(fid) is not None:
@@ -454,6 +468,19 @@ class Pilot:
         else:
             self._orbit = None
         self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))
+
+    # ---- messages ----------------------------------------------------------------------
+    def take_outbox(self) -> list:
+        """The lift features to broadcast now (copies; the outbox is emptied)."""
+        out = [f for fid in dict.fromkeys(self.outbox) if (f := self.lift_map.get(fid))]
+        self.outbox.clear()
+        return out
+
+    def receive_lift(self, feature, t_s: float, sender: int) -> None:
+        """A lift feature another glider shared (merged into this glider's own map)."""
+        if self.cfg.uses_maps:
+            self.lift_map.add_feature(feature, t_s, sender=str(sender))
+            self.lift_prob.record_lift(feature.x_m, feature.y_m, t_s)
 
     # ---- targets -----------------------------------------------------------------------
     def _sense_targets(self, s: GliderState, camera) -> None:

@@ -20,10 +20,12 @@ from skysurf.agent.pilot import Command, Pilot, PilotConfig
 from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
 from skysurf.autopilot.autopilot import Autopilot
+from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.errors import FDMDivergedError, InputError
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.sensors import radio
 from skysurf.sensors.camera import Camera
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.rates import Rates
@@ -32,7 +34,7 @@ from skysurf.sim.seeds import jsbsim_seed, stream
 from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import Thermal, ThermalField, spawn_thermals
 
-IMPLEMENTED_STRATEGIES = ("non-cooperative", "zero-knowledge")
+IMPLEMENTED_STRATEGIES = tuple(STRATEGIES)
 _POLARS: dict[tuple[str, float], PolarModel] = {}
 
 
@@ -90,6 +92,7 @@ class Mission:
                 f"available: {', '.join(IMPLEMENTED_STRATEGIES)}",
                 key="strategy",
             )
+        self.strategy = STRATEGIES[sc.strategy]
         r = sc.rates
         self.rates = Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz)
         self.duration_s = sc.duration_s
@@ -116,6 +119,14 @@ class Mission:
         fov = sc.aircraft.camera_fov_deg or self.runs[0].glider.metadata.camera.fov_deg
         self.camera = Camera(fov)
         self.recorder = Recorder()
+        self._constraints = {
+            "ticks": 0,
+            "connected": 0,
+            "overlap": 0,
+            "turn_viol": 0,
+            "min_sep_m": math.inf,
+            "messages": 0,
+        }
 
     # ---- construction ------------------------------------------------------------------
     def _thermals(self, spawn_cfg) -> list[Thermal]:
@@ -188,7 +199,8 @@ class Mission:
         cfg = PilotConfig(
             thresholds=th,
             guidance_hz=self.rates.guidance_hz,
-            uses_maps=sc.strategy != "zero-knowledge",
+            uses_maps=self.strategy.uses_maps,
+            shares_lift=self.strategy.shares_lift,
             c_max_s=so.c_max_s,
             lift_threshold_mps=so.lift_threshold_mps,
             lift_window_s=so.lift_window_s,
@@ -261,6 +273,10 @@ class Mission:
         return self._result(wall_s)
 
     def _decision_tick(self, t_s: float, dt_s: float) -> None:
+        self._decide_all(t_s, dt_s)
+        self._exchange(t_s)
+
+    def _decide_all(self, t_s: float, dt_s: float) -> None:
         rec = self.recorder
         for gr in self.runs:
             gid = gr.index + 1
@@ -318,6 +334,41 @@ class Mission:
                 gr.status, gr.ended_at_s = "battery_reserve", t_s
                 self.loop.retire_quietly(gr.index)
 
+    def _exchange(self, t_s: float) -> None:
+        """Radio: deliver each glider's outbox to the gliders it can reach (relays included),
+        and measure the constraints (network connected, footprints overlapping, separation,
+        turn rate above the airframe's limit)."""
+        live = [gr for gr in self.runs if gr.status == "ok"]
+        c = self._constraints
+        c["ticks"] += 1
+        if not live:
+            return
+        states = [gr.glider.state() for gr in live]
+        pos = [(s.x_m, s.y_m, s.alt_m) for s in states]
+        labels = radio.components(pos, self.scenario.soaring.radio_range_m)
+        c["connected"] += radio.connected(labels)
+        c["min_sep_m"] = min(c["min_sep_m"], radio.min_separation_m(pos))
+        radii = [self.camera.radius_m(s.alt_m - self.origin.alt_m) for s in states]
+        overlap = any(
+            radio.footprints_overlap(pos[i][:2], radii[i], pos[j][:2], radii[j])
+            for i in range(len(live))
+            for j in range(i + 1, len(live))
+        )
+        c["overlap"] += overlap
+        bank_max = math.radians(live[0].glider.metadata.limits.bank_max_deg)
+        for s in states:
+            limit = 9.80665 * math.tan(bank_max) / max(s.tas_mps, 1.0)
+            if abs(s.r_radps) > 1.05 * limit:
+                c["turn_viol"] += 1
+        if not self.strategy.shares_lift:
+            return
+        for i, gr in enumerate(live):
+            for feature in gr.pilot.take_outbox():
+                for j, other in enumerate(live):
+                    if j != i and labels[j] == labels[i]:
+                        other.pilot.receive_lift(feature, t_s, gr.index + 1)
+                        c["messages"] += 1
+
     def _on_transition(self, gr: GliderRun, tr, s, t_s: float) -> None:
         """Log a transition at the decision tick's exact time, with its derived events."""
         rec, gid = self.recorder, gr.index + 1
@@ -342,6 +393,17 @@ class Mission:
             rec.event(t_s, gid, "motor_off", reason=tr.reason)
 
     # ---- results -----------------------------------------------------------------------
+    def _constraint_summary(self) -> dict:
+        c = self._constraints
+        n = max(c["ticks"], 1)
+        return {
+            "network_connected_frac": c["connected"] / n,
+            "fov_overlap_frac": c["overlap"] / n,
+            "min_separation_m": c["min_sep_m"] if math.isfinite(c["min_sep_m"]) else None,
+            "turn_rate_violation_glider_s": c["turn_viol"],
+            "lift_messages_delivered": c["messages"],
+        }
+
     def _result(self, wall_s: float) -> MissionResult:
         from skysurf.analysis.metrics import (
             f1_detection,
@@ -428,6 +490,7 @@ class Mission:
             "targets_detected_unique": int(unique_targets_detected(det)),
             "updrafts_detected": len(set().union(*(gr.updrafts_detected for gr in self.runs))),
             "updrafts_exploited": len(set().union(*(gr.updrafts_exploited for gr in self.runs))),
+            "constraints": self._constraint_summary(),
             "gliders": gliders,
         }
         return MissionResult(self.scenario, frames, world, summary)

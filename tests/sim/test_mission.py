@@ -220,3 +220,30 @@ def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
     assert ((ev.kind == "state") & (ev.to_state == "exploit")).any()
     assert r.summary["status"] == "ok"
     assert any(f.strength_mps > 1.0 for f in m.runs[0].pilot.lift_map.features)
+
+
+def test_semi_cooperative_shares_lift_within_radio_range():
+    """Two gliders near one strong thermal: the one that finds it tells the other."""
+    from skysurf.config.loader import parse_scenario
+
+    data = load_scenario(SCEN / "one_thermal.toml").model_dump()
+    data["gliders"]["count"] = 2
+    data["gliders"]["start"] = [
+        {"x_m": 1000.0, "y_m": 400.0, "heading_deg": 108.0},
+        {"x_m": 400.0, "y_m": 1600.0, "heading_deg": 0.0},
+    ]
+    data["strategy"] = "semi-cooperative"
+    data["duration_h"] = 0.1
+    m = Mission(parse_scenario(data, "two-gliders"))
+    r = m.run()
+    c = r.summary["constraints"]
+    assert c["lift_messages_delivered"] >= 1
+    assert 0.0 <= c["network_connected_frac"] <= 1.0 and c["min_separation_m"] > 0.0
+    shared = [f for f in m.runs[1].pilot.lift_map.features if f.source == "1"]
+    assert shared, "glider 2 should hold glider 1's lift report"
+    # a non-cooperative fleet in the same set-up keeps its maps to itself
+    data["strategy"] = "non-cooperative"
+    m2 = Mission(parse_scenario(data, "two-gliders"))
+    r2 = m2.run()
+    assert r2.summary["constraints"]["lift_messages_delivered"] == 0
+    assert not [f for f in m2.runs[1].pilot.lift_map.features if f.source != "self"]
