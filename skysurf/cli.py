@@ -121,6 +121,12 @@ def _cmd_replay(args: argparse.Namespace) -> int:
     return 0
 
 
+def _cmd_campaign(args: argparse.Namespace) -> int:
+    from skysurf.experiments import campaign_cli
+
+    return campaign_cli(args)
+
+
 def _cmd_report(args: argparse.Namespace) -> int:
     from skysurf.analysis.report import write_report
 
@@ -205,6 +211,20 @@ def build_parser() -> argparse.ArgumentParser:
     run.add_argument("--quiet", action="store_true", help="no progress bar")
     run.add_argument("--report", action="store_true", help="add the report to the run folder")
     run.set_defaults(func=_cmd_run)
+
+    cam = sub.add_parser("campaign", help="strategies x fleet sizes x seeds as independent runs")
+    cam.add_argument("scenario", help="scenario TOML file")
+    cam.add_argument("--gliders", default=None, help="fleet sizes, e.g. 2-6 or 2,4")
+    cam.add_argument("--strategies", default=None, help="all, or a comma-separated list")
+    cam.add_argument("--seeds", type=int, default=None, help="seeds 1..N per cell")
+    cam.add_argument("--duration-h", type=float, default=None, help="mission length in hours")
+    cam.add_argument("--out", metavar="DIR", default=None, help="campaign folder")
+    cam.add_argument("--executor", choices=["process", "dask"], default="process")
+    cam.add_argument("--address", default=None, help="Dask scheduler address")
+    cam.add_argument("--workers", type=int, default=None, help="worker processes")
+    cam.add_argument("--resume", action="store_true", help="skip finished runs")
+    cam.add_argument("--quiet", action="store_true", help="no progress bar")
+    cam.set_defaults(func=_cmd_campaign)
 
     rep = sub.add_parser("replay", help="write a Tacview ACMI or KML file into a run folder")
     rep.add_argument("run_dir", help="run folder")
