@@ -47,6 +47,7 @@ class PilotConfig:
     guidance_hz: int = 10
     uses_maps: bool = True  # False: the zero-knowledge baseline
     shares_lift: bool = False  # broadcast lift features (semi-cooperative and up)
+    oracle: bool = False  # handed every live thermal by the sim (the upper bound only)
     circle_bank_rad: float = math.radians(30.0)
     climb_airspeed_mps: float = 11.0
     macready_mps: float = 0.5
@@ -139,6 +140,7 @@ class Pilot:
         self._last_w_c: float | None = None
         self._target_times: dict[int, tuple[float, float]] = {}
         self.outbox: list = []  # lift features to broadcast at the next decision tick
+        self._truth: tuple = ()  # oracle only: (x, y, radius, strength now, remaining s)
         self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
         self._inside = region.buffer(-config.roi_margin_m) if config.roi_margin_m else region
         self._well_inside = region.buffer(-config.roi_safe_margin_m)
@@ -362,8 +364,40 @@ class Pilot:
             uses_maps=self.cfg.uses_maps,
         )
 
+    def set_truth(self, thermals: tuple) -> None:
+        """Oracle only: every live thermal as (x_m, y_m, radius_m, strength_mps, remaining_s)."""
+        if not self.cfg.oracle:
+            raise RuntimeError("only the oracle strategy may be handed the truth")
+        self._truth = thermals
+
+    def _oracle_lift(self, s: GliderState) -> tuple[float | None, bool]:
+        """The oracle's go-to target: the live thermal with the best climb that it can reach
+        while it lives (within Delta_map), kept in the lift map so guidance can fly to it."""
+        th = self.cfg.thresholds
+        v = self.polar.best_glide_mps
+        best, best_d, best_w = None, None, -1.0
+        for x, y, radius, strength, remaining in self._truth:
+            d = distance_m((s.x_m, s.y_m), (x, y))
+            if d > th.delta_map_m or strength < th.w_c_min_mps + 0.5:
+                continue
+            if remaining < d / v + 120.0:
+                continue
+            if strength > best_w:
+                best, best_d, best_w = (x, y, radius, strength), d, strength
+        if best is None:
+            return None, False
+        fid = self._target_feature
+        if fid is not None and self.lift_map.get(fid) is not None:
+            self.lift_map.remove(fid)
+        x, y, radius, strength = best
+        self._target_feature = self.lift_map.add(x, y, strength, radius, s.t_s)
+        self._core_radius_m = radius
+        return best_d, best_d <= th.arrive_m
+
     def _mapped_lift(self, s: GliderState) -> tuple[float | None, bool]:
         """Nearest mapped lift meeting the go-to criteria (distance, not entered recently)."""
+        if self.cfg.oracle:
+            return self._oracle_lift(s)
         if not self.cfg.uses_maps:
             return None, False
         th = self.cfg.thresholds

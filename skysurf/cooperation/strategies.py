@@ -3,8 +3,9 @@ between them; the state machine, guidance, thresholds and FDM are the same for a
 
 Each strategy is a small frozen description checked by `check_strategy` (a conformance
 check every registered strategy passes). The cooperative variants of the paper
-(proposed-rho1, proposed-rho0) need the global manager and are registered when it exists;
-`oracle` needs the sim to hand it the truth.
+(proposed-rho1, proposed-rho0) need the global manager and are registered when it exists.
+`oracle` is the upper bound: the only strategy handed the truth (every live thermal), by
+the sim, so that no brain imports the world.
 """
 
 from __future__ import annotations
@@ -31,6 +32,7 @@ STRATEGIES: dict[str, Strategy] = {
         Strategy("non-cooperative", uses_maps=True, shares_lift=False),
         Strategy("zero-knowledge", uses_maps=False, shares_lift=False),
         Strategy("semi-cooperative", uses_maps=True, shares_lift=True),
+        Strategy("oracle", uses_maps=True, shares_lift=False, reads_truth=True),
     )
 }
 

@@ -201,6 +201,7 @@ class Mission:
             guidance_hz=self.rates.guidance_hz,
             uses_maps=self.strategy.uses_maps,
             shares_lift=self.strategy.shares_lift,
+            oracle=self.strategy.reads_truth,
             c_max_s=so.c_max_s,
             lift_threshold_mps=so.lift_threshold_mps,
             lift_window_s=so.lift_window_s,
@@ -276,8 +277,21 @@ class Mission:
         self._decide_all(t_s, dt_s)
         self._exchange(t_s)
 
+    def _truth(self, t_s: float) -> tuple:
+        """Every live thermal as the oracle sees it: centre now, radius, strength now, life left."""
+        out = []
+        for th in self.field.live(t_s):
+            x, y = th.centre_at(t_s, self.wind_en)
+            out.append((x, y, th.radius_m, th.core_mps * th.tau_at(t_s), th.death_s - t_s))
+        return tuple(out)
+
     def _decide_all(self, t_s: float, dt_s: float) -> None:
         rec = self.recorder
+        if self.strategy.reads_truth:
+            truth = self._truth(t_s)
+            for gr in self.runs:
+                if gr.status == "ok":
+                    gr.pilot.set_truth(truth)
         for gr in self.runs:
             gid = gr.index + 1
             if gr.status == "ok" and not self.loop.active[gr.index]:
@@ -474,6 +488,7 @@ class Mission:
             "status": "degraded" if "diverged" in statuses else "ok",
             "scenario": self.scenario.name,
             "strategy": self.scenario.strategy,
+            "reads_truth": self.strategy.reads_truth,
             "seed": self.scenario.seed,
             "n_gliders": len(self.runs),
             "duration_s": self.duration_s,

@@ -247,3 +247,32 @@ def test_semi_cooperative_shares_lift_within_radio_range():
     r2 = m2.run()
     assert r2.summary["constraints"]["lift_messages_delivered"] == 0
     assert not [f for f in m2.runs[1].pilot.lift_map.features if f.source != "self"]
+
+
+def test_the_oracle_flies_to_a_thermal_it_was_told_about():
+    """A thermal 1 km off the glider's track, the glider below Z: the oracle (handed the
+    truth by the sim) goes there and climbs; a non-cooperative glider never learns of it."""
+    from skysurf.config.loader import parse_scenario
+
+    data = load_scenario(SCEN / "one_thermal.toml").model_dump()
+    data["gliders"]["start"] = [{"x_m": 1000.0, "y_m": 300.0, "alt_m": 380.0, "heading_deg": 90.0}]
+    data["thermals"]["fixed"][0].update({"x_m": 1000.0, "y_m": 1300.0})
+    data["duration_h"] = 0.15
+    results = {}
+    for strategy in ("oracle", "non-cooperative"):
+        data["strategy"] = strategy
+        _, r = fly(parse_scenario(data, "off-track"))
+        results[strategy] = r
+    oracle, blind = results["oracle"], results["non-cooperative"]
+    assert oracle.summary["reads_truth"] is True and blind.summary["reads_truth"] is False
+    ev = oracle.frames["events"]
+    assert ((ev.kind == "state") & (ev.to_state == "go_to_mapped_lift")).any()
+    assert oracle.summary["updrafts_exploited"] == 1
+    assert blind.summary["updrafts_exploited"] == 0
+    assert oracle.frames["telemetry"].alt_m.max() > blind.frames["telemetry"].alt_m.max() + 100
+
+
+def test_only_the_oracle_may_be_handed_the_truth():
+    m = Mission(_quick(seed=1))
+    with pytest.raises(RuntimeError):
+        m.runs[0].pilot.set_truth(())
