@@ -765,6 +765,14 @@ def campaign_cli(args) -> int:
             parsed[key] = parse(value)
         except ValueError as exc:
             raise InputError(_SOURCE, str(exc).split(": ", 1)[-1], key=key) from None
+    # every fleet size must make a valid scenario (e.g. 1..6 gliders) before anything flies
+    from skysurf.config.loader import scenario_with
+
+    for n in parsed["--gliders"]:
+        try:
+            scenario_with(scenario, gliders=n, source=_SOURCE)
+        except InputError as exc:
+            raise InputError(_SOURCE, f"{n}: {exc.detail}", key="--gliders") from None
     resume = bool(getattr(args, "resume", False))
     out = getattr(args, "out", None)
     if out:
