@@ -48,6 +48,7 @@ class PilotConfig:
     uses_maps: bool = True  # False: the zero-knowledge baseline
     shares_lift: bool = False  # broadcast lift features (semi-cooperative and up)
     oracle: bool = False  # handed every live thermal by the sim (the upper bound only)
+    shares_mission: bool = False  # broadcast targets detected and camera footprints
     circle_bank_rad: float = math.radians(30.0)
     climb_airspeed_mps: float = 11.0
     macready_mps: float = 0.5
@@ -141,6 +142,7 @@ class Pilot:
         self._target_times: dict[int, tuple[float, float]] = {}
         self.outbox: list = []  # lift features to broadcast at the next decision tick
         self._truth: tuple = ()  # oracle only: (x, y, radius, strength now, remaining s)
+        self.mission_outbox: list[tuple] = []  # ("det", id, x, y, t) / ("fp", x, y, r, t)
         self.swath_m = swath_width_m(config.thresholds.z_min_m, config.camera_fov_deg)
         self._inside = region.buffer(-config.roi_margin_m) if config.roi_margin_m else region
         self._well_inside = region.buffer(-config.roi_safe_margin_m)
@@ -510,6 +512,24 @@ class Pilot:
         self.outbox.clear()
         return out
 
+    def take_mission_outbox(self) -> list[tuple]:
+        """Mission-map updates to broadcast now (detections and footprints); emptied."""
+        out, self.mission_outbox = self.mission_outbox, []
+        return out
+
+    def receive_mission(self, items: list[tuple], sender: int) -> None:
+        """Another glider's detections and footprints, merged into this mission map: its
+        targets count as known here and its footprints reset the idleness it covered."""
+        for item in items:
+            if item[0] == "det":
+                _, tid, x, y, t = item
+                if tid not in self._target_times:
+                    self._target_times[tid] = (t, t)
+                    self.mission_map.record_detection(tid, x, y, t, 0.0)
+            else:
+                _, x, y, r, t = item
+                self.mission_map.record_footprint(x, y, r, t)
+
     def receive_lift(self, feature, t_s: float, sender: int) -> None:
         """A lift feature another glider shared (merged into this glider's own map)."""
         if self.cfg.uses_maps:
@@ -523,11 +543,15 @@ class Pilot:
         update and at most tau_t since it was first detected (a new target always does)."""
         self.mission_map.record_footprint(s.x_m, s.y_m, camera.radius_m, s.t_s)
         t = s.t_s
+        if self.cfg.shares_mission:
+            self.mission_outbox.append(("fp", s.x_m, s.y_m, camera.radius_m, t))
         for tid, (x, y) in zip(camera.target_ids, camera.positions, strict=True):
             first, last = self._target_times.get(tid, (None, None))
             if first is None:
                 self._target_times[tid] = (t, t)
                 self.mission_map.record_detection(tid, x, y, t, 1.0)
+                if self.cfg.shares_mission:
+                    self.mission_outbox.append(("det", tid, x, y, t))
             elif t - last >= self.cfg.delta_t_s and t - first <= self.cfg.tau_t_s:
                 self._target_times[tid] = (first, t)
                 self.mission_map.record_detection(tid, x, y, t, t - last)

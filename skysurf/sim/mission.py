@@ -202,6 +202,7 @@ class Mission:
             uses_maps=self.strategy.uses_maps,
             shares_lift=self.strategy.shares_lift,
             oracle=self.strategy.reads_truth,
+            shares_mission=self.strategy.shares_mission,
             c_max_s=so.c_max_s,
             lift_threshold_mps=so.lift_threshold_mps,
             lift_window_s=so.lift_window_s,
@@ -374,14 +375,17 @@ class Mission:
             limit = 9.80665 * math.tan(bank_max) / max(s.tas_mps, 1.0)
             if abs(s.r_radps) > 1.05 * limit:
                 c["turn_viol"] += 1
-        if not self.strategy.shares_lift:
-            return
         for i, gr in enumerate(live):
-            for feature in gr.pilot.take_outbox():
-                for j, other in enumerate(live):
-                    if j != i and labels[j] == labels[i]:
+            peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
+            if self.strategy.shares_lift:
+                for feature in gr.pilot.take_outbox():
+                    for other in peers:
                         other.pilot.receive_lift(feature, t_s, gr.index + 1)
                         c["messages"] += 1
+            if self.strategy.shares_mission:
+                items = gr.pilot.take_mission_outbox()
+                for other in peers:
+                    other.pilot.receive_mission(items, gr.index + 1)
 
     def _on_transition(self, gr: GliderRun, tr, s, t_s: float) -> None:
         """Log a transition at the decision tick's exact time, with its derived events."""

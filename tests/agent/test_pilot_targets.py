@@ -33,3 +33,25 @@ def test_target_updates_follow_delta_t_and_tau_t():
     assert sorted(set(updates)) == [1.0, 11.0, 21.0, 31.0]  # every 10 s, none after tau_t
     assert p.mission_map.monitored_s(7) == 31.0
     assert 7 in p.mission_map.detected_ids
+
+
+def test_shared_mission_updates_merge_into_another_pilots_map():
+    region = box(0, 0, 2000, 2000)
+    a = Pilot(1, PilotConfig(shares_mission=True), POLAR, region, np.random.default_rng(0))
+    b = Pilot(2, PilotConfig(shares_mission=True), POLAR, region, np.random.default_rng(1))
+    cam = CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),))
+    a._sense_targets(state(5.0), cam)
+    items = a.take_mission_outbox()
+    assert [i[0] for i in items] == ["fp", "det"] and a.take_mission_outbox() == []
+    assert 7 not in b.mission_map.detected_ids
+    idle_before = b.mission_map.idleness_s(10.0).copy()
+    b.receive_mission(items, sender=1)
+    assert 7 in b.mission_map.detected_ids and b.mission_map_updates(7) == (5.0, 5.0)
+    assert (b.mission_map.idleness_s(10.0) <= idle_before).all()
+    assert (b.mission_map.idleness_s(10.0) < idle_before).any()  # a's footprint counts for b
+
+
+def test_a_pilot_that_does_not_share_sends_nothing():
+    p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 2000, 2000), np.random.default_rng(0))
+    p._sense_targets(state(5.0), CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),)))
+    assert p.take_mission_outbox() == [] and p.take_outbox() == []

@@ -276,3 +276,21 @@ def test_only_the_oracle_may_be_handed_the_truth():
     m = Mission(_quick(seed=1))
     with pytest.raises(RuntimeError):
         m.runs[0].pilot.set_truth(())
+
+
+def test_mission_sharing_delivers_detections_within_radio_range():
+    """With mission sharing on (the proposed strategies will set it), a glider's map holds
+    the targets its peers detected."""
+    from dataclasses import replace
+
+    m = Mission(scenario_with(load_scenario(SCEN / "quick.toml"), duration_h=0.25, seed=3))
+    m.strategy = replace(m.strategy, shares_mission=True)
+    for gr in m.runs:
+        gr.pilot.cfg = replace(gr.pilot.cfg, shares_mission=True)
+    r = m.run()
+    det = r.frames["detections"]
+    own = {g: set(det[det.glider_id == g].target_id) for g in (1, 2)}
+    known = {g: set(m.runs[g - 1].pilot.mission_map.detected_ids) for g in (1, 2)}
+    only = {1: own[1] - own[2], 2: own[2] - own[1]}
+    assert only[1] or only[2], "the scenario should give one glider targets the other missed"
+    assert only[1] <= known[2] and only[2] <= known[1]
