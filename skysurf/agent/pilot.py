@@ -127,7 +127,7 @@ class Pilot:
         self.detector = LiftDetector(config.lift_threshold_mps, config.lift_window_s)
         minx, miny, maxx, maxy = region.bounds
         self.grid = Grid((minx, miny, maxx, maxy), config.grid_cell_m)
-        self.lift_map = LiftMap()
+        self.lift_map = LiftMap(c_max_s=config.c_max_s)
         self.lift_prob = LiftProbabilityGrid(self.grid)
         self.mission_map = MissionMap(self.grid)
         self._area_mask = self.grid.mask_inside(self.area)
@@ -138,7 +138,7 @@ class Pilot:
         self._e_ddot = 0.0
         self._target_feature: int | None = None
         self._core_radius_m = config.thermal_radius_guess_m
-        self._last_w_c: float | None = None
+        self._t_s = 0.0  # time of the last guidance or decision call
         self._target_times: dict[int, tuple[float, float]] = {}
         self.outbox: list = []  # lift features to broadcast at the next decision tick
         self._truth: tuple = ()  # oracle only: (x, y, radius, strength now, remaining s)
@@ -201,8 +201,6 @@ class Pilot:
         return SoarState.EXPLORE if explore else SoarState.FOLLOW_COVERAGE
 
     # ---- guidance (guidance_hz) --------------------------------------------------------
-    _t_s = 0.0
-
     def guidance(self, s: GliderState) -> Command:
         """Sense (vario), track the orbit, and return the autopilot command for this tick."""
         self._t_s = s.t_s
@@ -426,7 +424,6 @@ class Pilot:
         """Book-keeping when leaving a state: evaluate a first turn, update the lift map."""
         if self.state is SoarState.FIRST_TURN and self._orbit is not None:
             w_c = self._orbit_w_c(s)
-            self._last_w_c = w_c
             x, y = self._core_estimate(s)
             fid = self.lift_map.add(
                 x, y, w_c if w_c is not None else 0.0, self._core_radius_m, s.t_s

@@ -216,10 +216,13 @@ def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
     data["soaring"]["c_max_s"] = 60.0
     sc = parse_scenario(data, "short-horizon")
     m, r = fly(sc)
+    assert m.runs[0].pilot.lift_map.c_max_s == 60.0  # the scenario's horizon is used
     ev = r.frames["events"]
-    assert ((ev.kind == "state") & (ev.to_state == "exploit")).any()
-    assert r.summary["status"] == "ok"
-    assert any(f.strength_mps > 1.0 for f in m.runs[0].pilot.lift_map.features)
+    left = ev[(ev.kind == "state") & (ev.from_state == "exploit")]
+    assert len(left) >= 1 and r.summary["status"] == "ok"
+    maps = r.frames["maps"]
+    after = maps[(maps.t_s > left.t_s.iloc[0]) & (maps.t_s <= left.t_s.iloc[0] + 60.0)]
+    assert (after.strength_mps > 1.0).any()  # the thermal was mapped afresh on leaving
 
 
 def test_semi_cooperative_shares_lift_within_radio_range():
