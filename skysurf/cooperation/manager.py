@@ -55,6 +55,7 @@ __all__ = [
     "area_groups",
     "assign_level1",
     "elect_leader",
+    "level1_from_roi",
     "on_glider_lost",
     "on_glider_lost_with_areas",
     "parse_pattern",
@@ -320,8 +321,7 @@ TAKEOVER_CRITERIA = (
     Criterion("distance_to_area_m", benefit=False),
     Criterion("altitude_margin_m", benefit=True),
     Criterion("battery_frac", benefit=True),
-    Criterion("leaves_own_surveillance", benefit=False),
-    Criterion("area_uncovered", benefit=False),
+    Criterion("surveillance_gap", benefit=False),
 )
 
 
@@ -350,10 +350,10 @@ def takeover(
       given, 0 inside it, else to the soaring glider); status quo 0;
     - altitude margin above Z (benefit) and battery (benefit); status quo: the soaring
       glider's own (in the status quo it alone carries its sub-mission, after the climb);
-    - whether the candidate is on surveillance (cost: it leaves its own area uncovered): 1,
-      0.5 if its sweep of it is done, 0 if it explores or another glider works that same
-      area; status quo 0;
-    - the soaring glider's area left uncovered (cost): 1 for the status quo, 0 otherwise,
+    - the surveillance gap it leaves (cost): for the status quo 1 (the soaring glider's area
+      is left uncovered); for a candidate, whether it leaves its own area uncovered by being
+      on surveillance there: 1, 0.5 if its sweep of it is done, 0 if it explores or another
+      available glider works that same area (taking over then only moves the gap),
 
     and chosen by :func:`decision.choose` (``weights`` passed on). The chosen glider gets
     ``Assignment(id, soaring area, soaring task, soaring pattern, temporary=True,
@@ -413,10 +413,8 @@ def takeover(
         return 0.0 if shared else 1.0
 
     me = ss[soaring_id]
-    rows = [[0.0, me.alt_m - z_m, me.battery_frac, 0.0, 1.0]]
-    rows += [
-        [distance(s), s.alt_m - z_m, s.battery_frac, leaves_surveillance(s), 0.0] for s in cands
-    ]
+    rows = [[0.0, me.alt_m - z_m, me.battery_frac, 1.0]]
+    rows += [[distance(s), s.alt_m - z_m, s.battery_frac, leaves_surveillance(s)] for s in cands]
     actions = ("nobody", *(f"take_over_{s.id}" for s in cands))
     dm = DecisionMatrix(actions, TAKEOVER_CRITERIA, np.array(rows), reference=0)
     c = choose(dm, weights)
