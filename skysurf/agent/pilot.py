@@ -33,6 +33,7 @@ from skysurf.planning.coverage import (
     exploration_waypoints,
     swath_width_m,
     sweep_waypoints,
+    sweep_widest_edge,
 )
 from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
 
@@ -49,6 +50,7 @@ class PilotConfig:
     shares_lift: bool = False  # broadcast lift features (semi-cooperative and up)
     oracle: bool = False  # handed every live thermal by the sim (the upper bound only)
     shares_mission: bool = False  # broadcast targets detected and camera footprints
+    managed: bool = False  # the global manager assigns area, task and pattern
     circle_bank_rad: float = math.radians(30.0)
     climb_airspeed_mps: float = 11.0
     macready_mps: float = 0.5
@@ -149,13 +151,23 @@ class Pilot:
         prepare(self._inside)
         prepare(self._well_inside)
         self._centroid = tuple(region.centroid.coords[0])
+        self.pattern: str | None = None
+        self._sweep_angle_offset_rad = 0.0
+        self.sub_mission_done = False
 
     # ---- the route ---------------------------------------------------------------------
     def _new_route(self, s: GliderState) -> None:
         pos = (s.x_m, s.y_m)
         if self.task is Task.SWEEP:
+            angle = None
+            if self._sweep_angle_offset_rad:
+                angle = (sweep_widest_edge(self.area) + self._sweep_angle_offset_rad) % math.pi
             pts = sweep_waypoints(
-                self.area, self.swath_m, direction=self.sweep_direction, start_xy=pos
+                self.area,
+                self.swath_m,
+                direction=self.sweep_direction,
+                start_xy=pos,
+                angle_rad=angle,
             )
         elif self.task is Task.EXPAND_SWEEP:
             pts = expand_sweep_waypoints(
@@ -191,7 +203,30 @@ class Pilot:
             self.mission_map.idleness_s(t),
         )
 
+    def assign(self, area: Polygon, task: Task, pattern: str | None = None) -> None:
+        """The manager's assignment: a (sub-)area, a task and a pattern ("sweep+1@90",
+        "expand_sweep-1", "explore_global#2"); the route is re-planned at the next decision."""
+        from skysurf.cooperation.manager import parse_pattern
+
+        self.area = area
+        self._area_mask = self.grid.mask_inside(area)
+        self.task = task
+        self.pattern = pattern
+        if pattern is not None:
+            spec = parse_pattern(pattern)
+            self.sweep_direction = spec.direction
+            self._sweep_angle_offset_rad = math.radians(spec.angle_offset_deg)
+        self.route = Route()
+        self.sub_mission_done = False
+        if self.state in (SoarState.FOLLOW_COVERAGE, SoarState.EXPLORE):
+            self.state = self._navigation_state()
+        self.resume_state = self._navigation_state()
+
     def _next_task(self, s: GliderState) -> None:
+        if self.cfg.managed:  # the manager decides what comes next (level 3)
+            self.sub_mission_done = True
+            self._new_route(s)  # meanwhile, fly the same sub-mission again
+            return
         self._task_index = (self._task_index + 1) % len(TASK_CYCLE)
         self.task = TASK_CYCLE[self._task_index]
         self._new_route(s)

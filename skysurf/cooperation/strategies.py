@@ -33,6 +33,22 @@ STRATEGIES: dict[str, Strategy] = {
         Strategy("zero-knowledge", uses_maps=False, shares_lift=False),
         Strategy("semi-cooperative", uses_maps=True, shares_lift=True),
         Strategy("oracle", uses_maps=True, shares_lift=False, reads_truth=True),
+        Strategy(
+            "proposed-rho1",
+            uses_maps=True,
+            shares_lift=True,
+            shares_mission=True,
+            divides_area=True,
+            manager=True,
+        ),
+        Strategy(
+            "proposed-rho0",
+            uses_maps=True,
+            shares_lift=True,
+            shares_mission=True,
+            divides_area=False,
+            manager=True,
+        ),
     )
 }
 

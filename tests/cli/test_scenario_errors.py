@@ -80,18 +80,19 @@ def test_missing_scenario_file(tmp_path):
     assert str(path) in r.stderr and "not found" in r.stderr
 
 
-def test_strategy_not_available_yet_is_a_clean_error(tmp_path):
+def test_unknown_strategy_is_a_clean_error(tmp_path):
     r = cli(
         "run",
         str(bundled_scenarios_dir() / "quick.toml"),
         "--strategy",
-        "proposed",
+        "proposd",
         "--out",
         str(tmp_path / "o"),
         "--quiet",
     )
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert "strategy" in r.stderr and len(r.stderr.strip().splitlines()) == 1
+    assert "proposed-rho1" in r.stderr  # it lists the names that exist
 
 
 def test_validate_accepts_every_bundled_scenario():

@@ -297,3 +297,58 @@ def test_mission_sharing_delivers_detections_within_radio_range():
     only = {1: own[1] - own[2], 2: own[2] - own[1]}
     assert only[1] or only[2], "the scenario should give one glider targets the other missed"
     assert only[1] <= known[2] and only[2] <= known[1]
+
+
+def _proposed(strategy: str, gliders: int = 3, hours: float = 0.1, seed: int = 1):
+    return scenario_with(
+        load_scenario(SCEN / "quick.toml"),
+        strategy=strategy,
+        gliders=gliders,
+        duration_h=hours,
+        seed=seed,
+    )
+
+
+def test_proposed_rho1_gives_each_glider_its_own_sub_area_and_pattern():
+    m = Mission(_proposed("proposed-rho1"))
+    a = m.manager.assignments
+    assert sorted(x.area_index for x in a.values()) == [0, 1, 2]
+    areas = m.manager.areas
+    total = sum(p.area for p in areas)
+    assert total == pytest.approx(m.region.area, rel=1e-9)
+    assert max(p.area for p in areas) / min(p.area for p in areas) < 1.1
+    for gr in m.runs:
+        assert gr.pilot.area.equals(areas[a[gr.index + 1].area_index])
+    r = m.run()
+    ev = r.frames["events"]
+    assert (ev.kind == "assignment").sum() >= 3 and (ev.kind == "leader").any()
+
+
+def test_proposed_rho0_shares_the_roi_with_distinct_patterns():
+    m = Mission(_proposed("proposed-rho0"))
+    patterns = [x.pattern for x in m.manager.assignments.values()]
+    assert len(set(patterns)) == len(patterns)
+    assert all(gr.pilot.area.equals(m.region) for gr in m.runs)
+
+
+def test_losing_the_leader_reassigns_its_area_and_elects_a_new_one(monkeypatch):
+    m = Mission(_proposed("proposed-rho1", hours=0.05, seed=2))
+    victim = m.runs[0].glider  # glider 1: the lowest id, so the first leader
+    set_wind = victim.set_wind_enu
+
+    def absurd(east, north, up):
+        set_wind(east, north, up + (1e5 if victim.time_s > 60.0 else 0.0))
+
+    monkeypatch.setattr(victim, "set_wind_enu", absurd)
+    r = m.run()
+    ev = r.frames["events"]
+    leaders = ev[ev.kind == "leader"]
+    assert leaders.glider_id.iloc[0] == 1 and leaders.glider_id.iloc[-1] != 1
+    assert r.summary["gliders"][0]["status"] == "diverged"
+    assert 1 not in m.manager.assignments
+    left = m.manager.areas
+    assert len(left) == 2 and sum(p.area for p in left) == pytest.approx(m.region.area)
+    lost = ev[(ev.kind == "assignment") & ev.reason.str.contains("glider 1 lost")]
+    assert len(lost) >= 1
+    tel = r.frames["telemetry"]
+    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
