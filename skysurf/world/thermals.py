@@ -32,6 +32,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from skysurf.world._checks import check_finite as _check_finite
+from skysurf.world._checks import prewarmed_births
 
 __all__ = [
     "PHASE_FRACTIONS",
@@ -570,12 +571,9 @@ def spawn_thermals(
     if not (math.isfinite(duration_s) and duration_s > 0.0):
         raise ValueError(f"spawn_thermals: duration_s must be > 0, got {duration_s!r}")
     c = config
-    start_s = -c.life_max_s
-    mean_n = c.rate_per_km2_h * c.area_km2 * (duration_s - start_s) / 3600.0
-    n = int(rng.poisson(mean_n))
-    # A homogeneous Poisson process: given the count, births are uniform order statistics.
-    birth_s = np.sort(rng.uniform(start_s, duration_s, n))
-    life_s = rng.uniform(c.life_min_s, c.life_max_s, n)
+    n, birth_s, life_s = prewarmed_births(
+        rng, c.rate_per_km2_h, c.area_km2, duration_s, c.life_min_s, c.life_max_s
+    )
     radius_m = rng.uniform(c.radius_min_m, c.radius_max_m, n)
     core_mps = rng.uniform(c.core_min_mps, c.core_max_mps, n)
     x_m = rng.uniform(c.x_min_m, c.x_max_m, n)
