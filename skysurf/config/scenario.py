@@ -39,9 +39,11 @@ __all__ = [
     "CAMPAIGN_STRATEGIES",
     "STRATEGIES",
     "AircraftConfig",
+    "FaultSpec",
     "FixedTarget",
     "FixedThermal",
     "GlidersConfig",
+    "NoFlyZone",
     "OutputConfig",
     "RatesConfig",
     "RegionConfig",
@@ -122,6 +124,21 @@ class _Section(BaseModel):
 _Vertices = tuple[tuple[float, float], ...]
 
 
+def _simple_polygon(pts: _Vertices) -> _Vertices:
+    """A simple polygon with area, kept open (a closed ring written out loses its last point,
+    so equal polygons compare equal)."""
+    if len(pts) >= 2 and pts[0] == pts[-1]:
+        pts = pts[:-1]
+    if len(pts) < 3:
+        raise ValueError(f"needs at least 3 vertices, got {len(pts)}")
+    poly = Polygon(pts)
+    if not poly.is_valid:
+        raise ValueError(f"not a simple polygon: {explain_validity(poly)}")
+    if not poly.area > 0.0:
+        raise ValueError("the polygon has no area")
+    return pts
+
+
 class RegionConfig(_Section):
     """[region]: the RoI polygon in the local frame and the frame's geodetic origin."""
 
@@ -133,16 +150,7 @@ class RegionConfig(_Section):
     @field_validator("polygon_m")
     @classmethod
     def _simple_polygon(cls, pts: _Vertices) -> _Vertices:
-        if len(pts) >= 2 and pts[0] == pts[-1]:
-            pts = pts[:-1]  # a closed ring written out: keep it open, so equal RoIs compare equal
-        if len(pts) < 3:
-            raise ValueError(f"needs at least 3 vertices, got {len(pts)}")
-        poly = Polygon(pts)
-        if not poly.is_valid:
-            raise ValueError(f"not a simple polygon: {explain_validity(poly)}")
-        if not poly.area > 0.0:
-            raise ValueError("the polygon has no area")
-        return pts
+        return _simple_polygon(pts)
 
     @property
     def polygon(self) -> Polygon:
@@ -385,6 +393,35 @@ class SoaringConfig(_Section):
         return self
 
 
+class NoFlyZone(_Section):
+    """One [[no_fly]] zone: a simple polygon (local frame, metres) no glider may plan into."""
+
+    name: Str = ""
+    polygon_m: tuple[tuple[Float, Float], ...]
+
+    @field_validator("polygon_m")
+    @classmethod
+    def _simple_polygon(cls, pts: _Vertices) -> _Vertices:
+        return _simple_polygon(pts)
+
+    @property
+    def polygon(self) -> Polygon:
+        return Polygon(self.polygon_m)
+
+
+FaultKind = Literal["lost"]
+
+
+class FaultSpec(_Section):
+    """One [[faults]] entry: glider ``glider`` (1-based) is lost at ``at_s`` (a radio or
+    airframe failure the scenario injects; the glider is retired, the mission goes on)."""
+
+    glider: Int = Field(ge=1)
+    at_s: Float = Field(ge=0.0)
+    kind: FaultKind = "lost"
+    reason: Str = "injected fault"
+
+
 class OutputConfig(_Section):
     """[output]: what a run writes besides telemetry."""
 
@@ -414,6 +451,8 @@ class Scenario(_Section):
     wind: WindConfig = WindConfig()
     soaring: SoaringConfig = SoaringConfig()
     output: OutputConfig = OutputConfig()
+    no_fly: tuple[NoFlyZone, ...] = ()
+    faults: tuple[FaultSpec, ...] = ()
 
     @field_validator("strategy")
     @classmethod
@@ -443,6 +482,30 @@ class Scenario(_Section):
         for section, items in (("thermals", self.thermals.fixed), ("targets", self.targets.fixed)):
             for i, item in enumerate(items):
                 _check_in_bounds(f"{section}.fixed.{i}", item.x_m, item.y_m, region)
+        roi = region.polygon
+        for i, zone in enumerate(self.no_fly):
+            if not roi.intersects(zone.polygon):
+                raise RuleError(f"no_fly.{i}.polygon_m", "the zone lies outside the region")
+        for i, start in enumerate(glider_starts(self)):
+            for k, zone in enumerate(self.no_fly):
+                if zone.polygon.buffer(self.soaring.r_safe_m).contains(Point(start.x_m, start.y_m)):
+                    key = f"gliders.start.{i}" if self.gliders.start else f"no_fly.{k}.polygon_m"
+                    raise RuleError(
+                        key,
+                        f"glider {i + 1} starts at ({start.x_m:g}, {start.y_m:g}), within"
+                        f" r_safe_m of no-fly zone {k} ({zone.name or 'unnamed'})",
+                    )
+        for i, fault in enumerate(self.faults):
+            if fault.glider > self.gliders.count:
+                raise RuleError(
+                    f"faults.{i}.glider",
+                    f"glider {fault.glider} does not exist (gliders.count = {self.gliders.count})",
+                )
+            if fault.at_s > self.duration_s:
+                raise RuleError(
+                    f"faults.{i}.at_s",
+                    f"at_s ({fault.at_s:g}) lies after the mission's end ({self.duration_s:g} s)",
+                )
         return self
 
     @property

@@ -19,6 +19,7 @@ from shapely.geometry import Polygon
 from skysurf.agent.pilot import Command, Pilot, PilotConfig
 from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
+from skysurf.agent.traffic import StackingRules
 from skysurf.autopilot.autopilot import Autopilot
 from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.errors import FDMDivergedError, InputError
@@ -120,6 +121,11 @@ class Mission:
         self.camera = Camera(fov)
         self.recorder = Recorder()
         self.manager = _Manager(self) if self.strategy.manager else None
+        # pairs inside R_safe now: (closest distance, its time)
+        self._close: dict[tuple[int, int], tuple[float, float]] = {}
+        self._faults = {}  # glider id -> its first injected fault
+        for f in sorted(sc.faults, key=lambda f: f.at_s):
+            self._faults.setdefault(f.glider, f)
         self._constraints = {
             "ticks": 0,
             "connected": 0,
@@ -212,6 +218,8 @@ class Mission:
             q_u_m=so.q_u_m,
             grid_cell_m=so.lift_grid_cell_m,
             climb_airspeed_mps=g.metadata.limits.airspeed_min_mps + 3.5,
+            stacking=StackingRules(r_safe_m=so.r_safe_m),
+            no_fly=tuple(z.polygon for z in sc.no_fly),
         )
         pilot = Pilot(
             i + 1,
@@ -260,21 +268,61 @@ class Mission:
             )
         runs = self.runs
 
+        where: list[tuple[float, float, float] | None] = [None] * len(runs)
+
         def guide(i: int) -> None:
             gr = runs[i]
             if gr.status == "ok":
-                self._apply(gr, gr.pilot.guidance(gr.glider.state()))
+                s = gr.glider.state()
+                where[i] = (s.x_m, s.y_m, s.alt_m)
+                self._apply(gr, gr.pilot.guidance(s))
+            else:
+                where[i] = None
 
+        dt_guid = 1.0 / rates.guidance_hz
         for k in range(n_dec):
-            for _ in range(guid_per_dec):
+            for j in range(guid_per_dec):
                 self.loop.advance(wind_per_guid, guide)
+                self._separation(where, k * dt_dec + (j + 1) * dt_guid)
             self._decision_tick((k + 1) * dt_dec, dt_dec)
             if progress is not None:
                 progress((k + 1) * dt_dec)
             if all(gr.status != "ok" for gr in self.runs):
                 break
+        for pair in list(self._close):
+            self._log_encounter(pair)
         wall_s = time.perf_counter() - wall0
         return self._result(wall_s)
+
+    def _separation(self, where, t_s: float) -> None:
+        """Minimum 3-D separation at the guidance rate; each encounter closer than R_safe is
+        logged once (as a 'separation' event with the closest distance so far)."""
+        r_safe = self.scenario.soaring.r_safe_m
+        active = self.loop.active
+        pts = [(i, p) for i, p in enumerate(where) if p is not None and active[i]]
+        c = self._constraints
+        for a in range(len(pts)):
+            i, pi = pts[a]
+            for b in range(a + 1, len(pts)):
+                j, pj = pts[b]
+                d = math.dist(pi, pj)
+                if d < c["min_sep_m"]:
+                    c["min_sep_m"] = d
+                pair = (i, j)
+                if d < r_safe:
+                    if d < self._close.get(pair, (math.inf, 0.0))[0]:
+                        self._close[pair] = (d, t_s)
+                elif pair in self._close and d > 2.0 * r_safe:
+                    self._log_encounter(pair)
+
+    def _log_encounter(self, pair: tuple[int, int]) -> None:
+        """One 'separation' event per encounter closer than R_safe, at its closest point."""
+        d, t_s = self._close.pop(pair)
+        i, j = pair
+        r_safe = self.scenario.soaring.r_safe_m
+        self.recorder.event(
+            t_s, i + 1, "separation", reason=f"{d:.1f} m from glider {j + 1} (R_safe {r_safe:g} m)"
+        )
 
     def _decision_tick(self, t_s: float, dt_s: float) -> None:
         self._decide_all(t_s, dt_s)
@@ -303,6 +351,11 @@ class Mission:
                 exc: FDMDivergedError = self.loop.diverged[gr.index]
                 gr.status, gr.ended_at_s = "diverged", exc.t_s
                 rec.event(exc.t_s, gid, "fault", reason=str(exc))
+            fault = self._faults.get(gid)
+            if gr.status == "ok" and fault is not None and t_s >= fault.at_s:
+                gr.status, gr.ended_at_s = "lost", t_s
+                self.loop.retire_quietly(gr.index)
+                rec.event(t_s, gid, "fault", reason=f"{fault.kind}: {fault.reason}")
             if gr.status != "ok":
                 continue
             s = gr.glider.state()
@@ -366,7 +419,6 @@ class Mission:
         pos = [(s.x_m, s.y_m, s.alt_m) for s in states]
         labels = radio.components(pos, self.scenario.soaring.radio_range_m)
         c["connected"] += radio.connected(labels)
-        c["min_sep_m"] = min(c["min_sep_m"], radio.min_separation_m(pos))
         radii = [self.camera.radius_m(s.alt_m - self.origin.alt_m) for s in states]
         overlap = any(
             radio.footprints_overlap(pos[i][:2], radii[i], pos[j][:2], radii[j])
@@ -379,8 +431,12 @@ class Mission:
             limit = 9.80665 * math.tan(bank_max) / max(s.tas_mps, 1.0)
             if abs(s.r_radps) > 1.05 * limit:
                 c["turn_viol"] += 1
+        reports = [gr.pilot.broadcast(st) for gr, st in zip(live, states, strict=True)]
         for i, gr in enumerate(live):
             peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
+            gr.pilot.receive_traffic(
+                [reports[j] for j in range(len(live)) if j != i and labels[j] == labels[i]]
+            )
             if self.strategy.shares_lift:
                 for feature in gr.pilot.take_outbox():
                     for other in peers:
@@ -498,7 +554,7 @@ class Mission:
             )
         statuses = {g["status"] for g in gliders}
         summary = {
-            "status": "degraded" if "diverged" in statuses else "ok",
+            "status": "degraded" if {"diverged", "lost"} & set(statuses) else "ok",
             "scenario": self.scenario.name,
             "strategy": self.scenario.strategy,
             "reads_truth": self.strategy.reads_truth,

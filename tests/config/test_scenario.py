@@ -387,6 +387,36 @@ BAD_CASES = {
     "not-a-number": ('name = "x"\nduration_h = nan\n', "duration_h", "finite number"),
     "section that is not a table": ('name = "x"\nwind = 3\n', "wind", "should be a table"),
     "missing name": ("seed = 3\n", "name", "missing key"),
+    "no-fly zone with two vertices": (
+        'name = "x"\n[[no_fly]]\npolygon_m = [[0, 0], [1, 1]]\n',
+        "no_fly.0.polygon_m",
+        "at least 3 vertices",
+    ),
+    "no-fly zone outside the region": (
+        'name = "x"\n[[no_fly]]\npolygon_m = [[7000, 0], [8000, 0], [8000, 900]]\n',
+        "no_fly.0.polygon_m",
+        "outside the region",
+    ),
+    "a default start inside a no-fly zone": (
+        'name = "x"\n[[no_fly]]\npolygon_m = [[600, 100], [900, 100], [900, 300]]\n',
+        "no_fly.0.polygon_m",
+        "within r_safe_m of no-fly zone 0",
+    ),
+    "fault on a glider that does not exist": (
+        'name = "x"\n[[faults]]\nglider = 5\nat_s = 60\n',
+        "faults.0.glider",
+        "does not exist",
+    ),
+    "fault of an unknown kind": (
+        'name = "x"\n[[faults]]\nglider = 1\nat_s = 60\nkind = "fire"\n',
+        "faults.0.kind",
+        "lost",
+    ),
+    "fault after the end": (
+        'name = "x"\nduration_h = 1\n[[faults]]\nglider = 1\nat_s = 4000\n',
+        "faults.0.at_s",
+        "after the mission's end",
+    ),
 }
 
 

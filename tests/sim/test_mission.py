@@ -352,3 +352,27 @@ def test_losing_the_leader_reassigns_its_area_and_elects_a_new_one(monkeypatch):
     assert len(lost) >= 1
     tel = r.frames["telemetry"]
     assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
+
+
+def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
+    """`[[faults]]` in the scenario: glider 1 (the first leader) is lost at 90 s."""
+    base = _proposed("proposed-rho1", hours=0.05, seed=3)
+    data = base.model_dump()
+    data["faults"] = [{"glider": 1, "at_s": 90.0, "reason": "radio failure"}]
+    from skysurf.config.loader import parse_scenario
+
+    m = Mission(parse_scenario(data))
+    r = m.run()
+    g = {x["id"]: x for x in r.summary["gliders"]}
+    assert g[1]["status"] == "lost" and g[1]["ended_at_s"] == pytest.approx(90.0)
+    assert r.summary["status"] == "degraded"
+    ev = r.frames["events"]
+    assert ((ev.kind == "fault") & (ev.glider_id == 1) & ev.reason.str.contains("radio")).any()
+    leaders = ev[ev.kind == "leader"]
+    assert leaders.glider_id.iloc[0] == 1 and leaders.glider_id.iloc[-1] != 1
+    assert 1 not in m.manager.assignments
+    assert sum(p.area for p in m.manager.areas) == pytest.approx(m.region.area)
+    assert len(m.manager.areas) == 2
+    tel = r.frames["telemetry"]
+    assert tel[tel.glider_id == 1].t_s.max() <= 90.0
+    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
