@@ -16,10 +16,12 @@ from typing import NamedTuple
 
 import numpy as np
 from shapely import contains_xy, prepare
+from shapely.geometry import Point as _point
 from shapely.geometry import Polygon
 
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
+from skysurf.agent.traffic import StackingRules, TrafficReport, crowded, must_yield
 from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.fdm.glider import GliderState
@@ -67,6 +69,9 @@ class PilotConfig:
     explore_points: int = 6
     tau_t_s: float = 30.0  # a target is monitored for tau_t after its first detection
     delta_t_s: float = 10.0  # and its map entry is refreshed at most every delta_t
+    stacking: StackingRules = field(default_factory=StackingRules)  # R_safe in thermals
+    no_fly: tuple[Polygon, ...] = ()  # known no-fly zones (published airspace)
+    zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone
 
 
 class Command(NamedTuple):
@@ -154,6 +159,15 @@ class Pilot:
         self.pattern: str | None = None
         self._sweep_angle_offset_rad = 0.0
         self.sub_mission_done = False
+        self.traffic: list[TrafficReport] = []  # the others' broadcast states, last tick
+        self.circling_since_s = math.inf
+        self._zones = None
+        if config.no_fly:
+            from shapely import union_all
+
+            self._zones = union_all(list(config.no_fly))
+            self._zones_keep_out = self._zones.buffer(config.zone_margin_m)
+            prepare(self._zones_keep_out)
 
     # ---- the route ---------------------------------------------------------------------
     def _new_route(self, s: GliderState) -> None:
@@ -191,6 +205,8 @@ class Pilot:
                 q_u_m=self.cfg.q_u_m,
                 min_separation_m=2 * self.swath_m,
             )
+        if self._zones is not None:  # never plan into a zone: drop waypoints near one
+            pts = [p for p in pts if not contains_xy(self._zones_keep_out, p[0], p[1])]
         self.route = Route.of(pts)
 
     def _priority(self) -> np.ndarray:
@@ -379,6 +395,15 @@ class Pilot:
         full = full and in_state >= self.cfg.thresholds.weak_window_s
         orbit_done = self._orbit is not None and self._orbit.complete
         dist, at = self._mapped_lift(s)
+        xyz = (s.x_m, s.y_m, s.alt_m)
+        rules = self.cfg.stacking
+        circling = self.state in CIRCLING
+        is_crowded = bool(self.traffic) and not circling
+        is_crowded = is_crowded and crowded(self.id, xyz, self.traffic, rules) is not None
+        yields = circling and bool(self.traffic)
+        yields = yields and (
+            must_yield(self.id, xyz, self.circling_since_s, self.traffic, rules) is not None
+        )
         return Situation(
             state=self.state,
             time_in_state_s=in_state,
@@ -397,7 +422,40 @@ class Pilot:
             at_mapped_lift=at,
             route_done=self.route.done,
             uses_maps=self.cfg.uses_maps,
+            crowded=is_crowded,
+            must_yield=yields,
+            zone_near=self._zone_near(s),
         )
+
+    def _zone_near(self, s: GliderState) -> bool:
+        """True if a circle here (about two circling radii across) would reach a no-fly zone's
+        margin: do not start one, and leave one that drifted there."""
+        if self._zones is None:
+            return False
+        v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
+        reach = 2.0 * circling_radius_m(self._core_radius_m, v, self.centring.bank_max_rad)
+        return bool(self._zones.distance(_point(s.x_m, s.y_m)) < reach + self.cfg.zone_margin_m)
+
+    # ---- traffic (every strategy: collision avoidance is safety, not cooperation) -----
+    def broadcast(self, s: GliderState) -> TrafficReport:
+        """This glider's state as the others hear it."""
+        return TrafficReport(
+            self.id,
+            s.t_s,
+            s.x_m,
+            s.y_m,
+            s.alt_m,
+            s.heading_rad,
+            s.tas_mps,
+            s.vu_mps,
+            9.80665 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0),  # coordinated turn rate
+            self.state in CIRCLING,
+            self.circling_since_s,
+        )
+
+    def receive_traffic(self, reports: list[TrafficReport]) -> None:
+        """The broadcast states heard this tick (within radio range; own report ignored)."""
+        self.traffic = [r for r in reports if r.glider_id != self.id]
 
     def set_truth(self, thermals: tuple) -> None:
         """Oracle only: every live thermal as (x_m, y_m, radius_m, strength_mps, remaining_s)."""
@@ -523,6 +581,10 @@ class Pilot:
             self.resume_state = frm
         self.state = to
         self.state_since_s = s.t_s
+        if to in CIRCLING and frm not in CIRCLING:
+            self.circling_since_s = s.t_s
+        elif to not in CIRCLING:
+            self.circling_since_s = math.inf
         self._alt_history.clear()
         self._alt_history.append(s.alt_m)
         if to in CIRCLING:

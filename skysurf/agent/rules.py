@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from skysurf.agent.states import NAVIGATION, SOARING, SoarState
+from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState
 
 Decision = tuple[SoarState, str] | None
 
@@ -51,6 +51,9 @@ class Situation:
     at_mapped_lift: bool = False
     route_done: bool = False
     uses_maps: bool = True
+    crowded: bool = False  # another glider circles here within the stacking band
+    must_yield: bool = False  # circling with an earlier glider too close above or below
+    zone_near: bool = False  # the circle would come within the margin of a no-fly zone
 
 
 def lift_needed(s: Situation, th: Thresholds) -> bool:
@@ -92,8 +95,20 @@ def rule_floor(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
 def rule_lift_met(s: Situation, th: Thresholds) -> Decision:
     """eta_lift: unmapped lift met while navigating (or while searching for a mapped one)."""
     searching = s.state in NAVIGATION or s.state is SoarState.SEARCHING_ORBIT
-    if searching and s.lift_onset and not s.near_rejected_lift and s.alt_m < th.z_max_m:
+    free = not (s.near_rejected_lift or s.crowded or s.zone_near)
+    if searching and s.lift_onset and free and s.alt_m < th.z_max_m:
         return SoarState.FIRST_TURN, "lift met (vario above expected sink)"
+    return None
+
+
+def rule_clearance(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
+    """Leave a circle that another glider (stacking) or a no-fly zone leaves no room for."""
+    if s.state not in CIRCLING:
+        return None
+    if s.must_yield:
+        return resume, "lift rejected: no room to stack (R_safe to a glider circling here)"
+    if s.zone_near:
+        return resume, "lift rejected: circling too near a no-fly zone"
     return None
 
 
@@ -172,7 +187,7 @@ def next_state(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
         d = rule(s, th)
         if d:
             return d
-    for rule in (rule_safety, rule_floor):
+    for rule in (rule_safety, rule_floor, rule_clearance):
         d = rule(s, th, resume)
         if d:
             return d

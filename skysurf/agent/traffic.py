@@ -1,0 +1,84 @@
+"""Other gliders as a glider knows them: broadcast states, and the thermal-stacking rules.
+
+Every glider broadcasts a :class:`TrafficReport` once per decision tick (position, velocity,
+turn rate, whether it circles and since when), heard within radio range like every message.
+Two rules keep gliders that share one thermal at least R_safe apart in 3-D (paper
+assumption 4, paper-notes section 3: "stacked vertically rather than circling 30 m apart"):
+
+- :func:`crowded`: a glider does not start circling where another already circles within
+  the stacking band (``|dz| < R_safe + entry margin``): no room to stack, lift rejected.
+- :func:`must_yield`: of two gliders circling together whose vertical gap shrinks below
+  ``R_safe + yield margin``, the one that started circling later leaves (ties: the higher id).
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Iterable
+from dataclasses import dataclass
+from typing import NamedTuple
+
+
+class TrafficReport(NamedTuple):
+    """One glider's broadcast state (SI, local frame)."""
+
+    glider_id: int
+    t_s: float
+    x_m: float
+    y_m: float
+    z_m: float
+    heading_rad: float
+    airspeed_mps: float
+    climb_mps: float
+    turn_rate_rad_s: float
+    circling: bool
+    circling_since_s: float  # when it started circling (inf when it is not circling)
+
+
+@dataclass(frozen=True)
+class StackingRules:
+    """Distances of the stacking rules (defaults: R_safe 30 m, paper-notes section 3)."""
+
+    r_safe_m: float = 30.0
+    same_thermal_m: float = 150.0  # circling gliders closer than this share a thermal
+    entry_margin_m: float = 20.0  # vertical room beyond R_safe needed to join
+    yield_margin_m: float = 10.0  # vertical gap beyond R_safe below which one leaves
+
+
+def _near(a_xy: tuple[float, float], r: TrafficReport, dist_m: float) -> bool:
+    return math.hypot(r.x_m - a_xy[0], r.y_m - a_xy[1]) < dist_m
+
+
+def crowded(
+    own_id: int,
+    xyz: tuple[float, float, float],
+    traffic: Iterable[TrafficReport],
+    rules: StackingRules,
+) -> TrafficReport | None:
+    """The glider that already circles here within the stacking band, if any."""
+    band = rules.r_safe_m + rules.entry_margin_m
+    for r in traffic:
+        if r.glider_id == own_id or not r.circling:
+            continue
+        if _near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band:
+            return r
+    return None
+
+
+def must_yield(
+    own_id: int,
+    xyz: tuple[float, float, float],
+    since_s: float,
+    traffic: Iterable[TrafficReport],
+    rules: StackingRules,
+) -> TrafficReport | None:
+    """The glider this one (circling since ``since_s``) must give the thermal to, if any."""
+    band = rules.r_safe_m + rules.yield_margin_m
+    for r in traffic:
+        if r.glider_id == own_id or not r.circling:
+            continue
+        if not (_near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band):
+            continue
+        if (r.circling_since_s, r.glider_id) < (since_s, own_id):
+            return r
+    return None

@@ -1,0 +1,91 @@
+"""The thermal-stacking rules on hand-built traffic, and the clearance rule they feed."""
+
+from __future__ import annotations
+
+import math
+
+import pytest
+
+from skysurf.agent.rules import Situation, Thresholds, next_state
+from skysurf.agent.states import SoarState
+from skysurf.agent.traffic import StackingRules, TrafficReport, crowded, must_yield
+
+RULES = StackingRules(r_safe_m=30.0)
+
+
+def _report(gid, x, y, z, circling=True, since=100.0):
+    return TrafficReport(gid, 200.0, x, y, z, 0.0, 9.0, 1.0, 0.5, circling, since)
+
+
+@pytest.mark.parametrize(
+    ("dx", "dz", "circling", "expected"),
+    [
+        (0.0, 0.0, True, True),  # same place, same height
+        (100.0, 49.0, True, True),  # same thermal, inside the 50 m entry band
+        (100.0, 51.0, True, False),  # room to stack above
+        (100.0, -51.0, True, False),  # ... or below
+        (160.0, 0.0, True, False),  # another thermal
+        (0.0, 0.0, False, False),  # a glider passing through is HwH's business
+    ],
+)
+def test_crowded(dx, dz, circling, expected):
+    others = [_report(2, 1000.0 + dx, 1000.0, 500.0 + dz, circling)]
+    assert (crowded(1, (1000.0, 1000.0, 500.0), others, RULES) is not None) is expected
+
+
+def test_own_report_is_never_traffic():
+    assert crowded(1, (0.0, 0.0, 500.0), [_report(1, 0.0, 0.0, 500.0)], RULES) is None
+
+
+@pytest.mark.parametrize(
+    ("own_since", "other_since", "own_id", "dz", "yields"),
+    [
+        (150.0, 100.0, 1, 35.0, True),  # the later one leaves
+        (50.0, 100.0, 1, 35.0, False),  # the earlier one stays
+        (100.0, 100.0, 3, 35.0, True),  # a tie: the higher id leaves
+        (100.0, 100.0, 1, 35.0, False),
+        (150.0, 100.0, 1, 41.0, False),  # vertical gap beyond R_safe + 10 m
+    ],
+)
+def test_must_yield(own_since, other_since, own_id, dz, yields):
+    other_id = 2
+    others = [_report(other_id, 1020.0, 1000.0, 500.0 + dz, since=other_since)]
+    got = must_yield(own_id, (1000.0, 1000.0, 500.0), own_since, others, RULES)
+    assert (got is not None) is yields
+
+
+def _sit(state, **kw):
+    base = dict(
+        state=state,
+        time_in_state_s=20.0,
+        alt_m=500.0,
+        battery_remaining_frac=0.9,
+        inside_roi=True,
+        well_inside_roi=True,
+    )
+    base.update(kw)
+    return Situation(**base)
+
+
+def test_lift_is_not_entered_when_crowded_or_near_a_zone():
+    th = Thresholds()
+    nav = SoarState.FOLLOW_COVERAGE
+    assert next_state(_sit(nav, lift_onset=True), th, nav)[0] is SoarState.FIRST_TURN
+    assert next_state(_sit(nav, lift_onset=True, crowded=True), th, nav) is None
+    assert next_state(_sit(nav, lift_onset=True, zone_near=True), th, nav) is None
+
+
+@pytest.mark.parametrize("state", [SoarState.FIRST_TURN, SoarState.EXPLOIT, SoarState.CHASE_LIFT])
+def test_a_circling_glider_that_must_yield_resumes_navigation(state):
+    th = Thresholds()
+    d = next_state(_sit(state, must_yield=True, alt_m=350.0), th, SoarState.EXPLORE)
+    assert d is not None and d[0] is SoarState.EXPLORE and "stack" in d[1]
+    d = next_state(_sit(state, zone_near=True, alt_m=350.0), th, SoarState.EXPLORE)
+    assert d is not None and "no-fly" in d[1]
+
+
+def test_the_floor_still_wins_over_clearance():
+    th = Thresholds()
+    d = next_state(_sit(SoarState.EXPLOIT, must_yield=True, alt_m=150.0), th, SoarState.EXPLORE)
+    assert d[0] is SoarState.ENGINE
+    assert math.isfinite(th.z_min_m)
