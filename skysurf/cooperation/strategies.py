@@ -32,7 +32,17 @@ STRATEGIES: dict[str, Strategy] = {
         Strategy("non-cooperative", uses_maps=True, shares_lift=False),
         Strategy("zero-knowledge", uses_maps=False, shares_lift=False),
         Strategy("semi-cooperative", uses_maps=True, shares_lift=True),
-        Strategy("oracle", uses_maps=True, shares_lift=False, reads_truth=True),
+        # the bound: the best coordination (proposed-rho1) plus the truth about every live
+        # thermal, so that no strategy flying the same gliders should beat it
+        Strategy(
+            "oracle",
+            uses_maps=True,
+            shares_lift=True,
+            shares_mission=True,
+            divides_area=True,
+            manager=True,
+            reads_truth=True,
+        ),
         Strategy(
             "proposed-rho1",
             uses_maps=True,
