@@ -130,7 +130,7 @@ def _cmd_campaign(args: argparse.Namespace) -> int:
 def _cmd_report(args: argparse.Namespace) -> int:
     from skysurf.analysis.report import write_report
 
-    _say(f"report: {write_report(_run_dir(args.run_dir))}")
+    _say(f"report: {write_report(args.run_dir)}")  # a run or a campaign folder
     return 0
 
 

@@ -288,7 +288,20 @@ def run_page(run: RunData, figures: Iterable[tuple[FigureSpec, Path]], base: Pat
 
 def write_report(run_dir: str | Path) -> Path:
     """Write the figures, report.md and report.html of a finished run folder into
-    ``run_dir/report/``; return the path of report.md."""
+    ``run_dir/report/``; return the path of report.md. A campaign folder gets the campaign
+    report (:mod:`skysurf.analysis.campaign_report`); a folder that is neither raises
+    InputError."""
+    from skysurf.analysis.campaign_report import is_campaign_dir, write_campaign_report
+    from skysurf.errors import InputError
+
+    if is_campaign_dir(run_dir):
+        return write_campaign_report(run_dir)
+    if not (Path(run_dir) / "summary.json").is_file():
+        raise InputError(
+            run_dir,
+            "neither a finished run folder (no summary.json) nor a campaign folder"
+            " (no campaign.json and runs.parquet)",
+        )
     run = load_run(run_dir)
     out = Path(run_dir) / REPORT_DIR
     figures = write_figures(run, out)
