@@ -24,6 +24,7 @@ from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task,
 from skysurf.agent.traffic import StackingRules, TrafficReport, crowded, must_yield
 from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
+from skysurf.cooperation.decision import Criterion
 from skysurf.fdm.glider import GliderState
 from skysurf.guidance.centring import CentringLaw, circling_radius_m
 from skysurf.guidance.polar_model import PolarModel
@@ -72,6 +73,14 @@ class PilotConfig:
     stacking: StackingRules = field(default_factory=StackingRules)  # R_safe in thermals
     no_fly: tuple[Polygon, ...] = ()  # known no-fly zones (published airspace)
     zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone
+
+
+LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
+LIFT_CRITERIA = (
+    Criterion("distance_m", benefit=False),
+    Criterion("expected_strength_mps", benefit=True),
+    Criterion("map_confidence", benefit=True),
+)
 
 
 class Command(NamedTuple):
@@ -503,9 +512,24 @@ class Pilot:
         cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
         if not cands:
             return None, False
-        f, d, _w = cands[0]
+        weigh = len(cands) > 1 and s.alt_m <= th.z_m  # only when the choice is acted on
+        f, d, _w = cands[self._choose_lift(cands, s.t_s)] if weigh else cands[0]
         self._target_feature = f.id
         return d, d <= th.arrive_m
+
+    def _choose_lift(self, cands, t_s: float) -> int:
+        """The local decision of Sec. 4.2 between mapped lifts: the decision matrix (distance,
+        expected strength, map confidence), the nearest as the status quo, Xi_1..Xi_5."""
+        from skysurf.cooperation.decision import DecisionMatrix, choose
+
+        rows = [
+            (d, self.lift_map.expected_strength_mps(f, t_s), w) for f, d, w in cands[:LIFT_CHOICES]
+        ]
+        matrix = DecisionMatrix(
+            tuple(f"lift {f.id}" for f, _, _ in cands[:LIFT_CHOICES]), LIFT_CRITERIA, rows, 0
+        )
+        self.last_lift_choice = choose(matrix)
+        return self.last_lift_choice.index
 
     def _orbit_w_c(self, s: GliderState) -> float | None:
         o = self._orbit

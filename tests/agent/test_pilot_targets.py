@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import numpy as np
+import pytest
 from shapely.geometry import box
 
 from skysurf.agent.pilot import Pilot, PilotConfig
@@ -55,3 +56,30 @@ def test_a_pilot_that_does_not_share_sends_nothing():
     p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 2000, 2000), np.random.default_rng(0))
     p._sense_targets(state(5.0), CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),)))
     assert p.take_mission_outbox() == [] and p.take_outbox() == []
+
+
+def _low(t_s: float) -> GliderState:
+    return GliderState(t_s, 500.0, 500.0, 300.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
+
+
+def test_the_local_decision_weighs_mapped_lifts_with_the_xi_metrics():
+    """Lift needed (below Z), three mapped lifts: the nearest (weak, old) is the status quo,
+    one 100 m farther is much stronger and fresher, one far, weak and old is dominated. The
+    Sec. 4.2 choice takes the strong one and drops the dominated one; a lone candidate needs
+    no choice."""
+    region = box(0, 0, 3000, 3000)
+    p = Pilot(1, PilotConfig(), POLAR, region, np.random.default_rng(0))
+    t = 500.0
+    near = p.lift_map.add(900.0, 500.0, 0.8, 60.0, t - 300.0, last_entered_s=t - 300.0)
+    strong = p.lift_map.add(500.0, 1000.0, 3.0, 60.0, t - 100.0, last_entered_s=t - 200.0)
+    p.lift_map.add(1500.0, 500.0, 0.6, 60.0, t - 400.0, last_entered_s=t - 400.0)
+    d, at = p._mapped_lift(_low(t))
+    assert p._target_feature == strong and not at and d == pytest.approx(500.0)
+    choice = p.last_lift_choice
+    assert choice.action == f"lift {strong}" and choice.xi.shape == (3, 5)
+    assert choice.dominated.tolist() == [False, False, True]
+    assert "status quo 'lift 1'" in choice.reason and near == 1
+    p2 = Pilot(1, PilotConfig(), POLAR, region, np.random.default_rng(0))
+    only = p2.lift_map.add(900.0, 500.0, 0.6, 60.0, t - 300.0, last_entered_s=t - 300.0)
+    p2._mapped_lift(_low(t))
+    assert p2._target_feature == only and not hasattr(p2, "last_lift_choice")
