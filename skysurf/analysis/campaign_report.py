@@ -686,8 +686,9 @@ def _intro(data: CampaignData) -> list[Paragraph]:
         paras.append(
             Paragraph(
                 "The oracle is the upper bound, not a competitor: the same gliders handed every"
-                " live thermal by the simulator. Its boxes are grey and hatched and its columns"
-                " read 'oracle (upper bound)'."
+                " live thermal by the simulator. It bounds what knowing the lift can give; it"
+                " need not top every box (time spent climbing is time not spent covering). Its"
+                " boxes are grey and hatched and its columns read 'oracle (upper bound)'."
             )
         )
     if len(failed):
