@@ -258,6 +258,9 @@ def build_parser() -> argparse.ArgumentParser:
     st.add_argument("--json", action="store_true", help="print JSON")
     st.add_argument("--plot", metavar="FILE", default=None, help="write a PNG of the response")
     st.set_defaults(func=_cmd_step_response)
+    from skysurf import cli_paths
+
+    cli_paths.register(sub)
     return p
 
 

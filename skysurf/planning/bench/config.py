@@ -1,0 +1,126 @@
+"""The `[bench_paths]` scenario section: the path benchmark's settings, defaults from the paper.
+
+Sec. 5.5: three gliders from different take-off zones, ten irregular no-fly zones in a
+sub-area, one destination region of radius 100 m, many seeded instances. The zone sizes, the
+sub-area and the take-off zones are ours (the paper gives no numbers); they are chosen so that
+a glider's path is about 6 km long, as the paper's Table tab_path reports.
+"""
+
+from __future__ import annotations
+
+import math
+
+from pydantic import BaseModel, ConfigDict, Field, model_validator
+
+__all__ = ["ALL_PLANNERS", "BenchPathsConfig", "HeuristicsConfig", "HwHBenchConfig"]
+
+ALL_PLANNERS = (
+    "HwH",
+    "HwH_local",
+    "RRT",
+    "RRTConnect",
+    "RRTstar",
+    "InformedRRTstar",
+    "BITstar",
+    "LazyRRT",
+    "ExtendedRRT",
+    "NSGA3",
+    "MOEAD",
+    "RVEA",
+    "MOPSO_CD",
+)
+"""Planner names the benchmark knows, in table order."""
+
+_Box = tuple[float, float, float, float]  # x_min, y_min, x_max, y_max
+
+
+class _Section(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def _check_box(box: _Box, name: str) -> None:
+    if not (box[2] > box[0] and box[3] > box[1]):
+        raise ValueError(f"{name} must be [x_min, y_min, x_max, y_max] with max > min")
+
+
+class HwHBenchConfig(_Section):
+    """HwH's parameters in the benchmark (the paper-notes defaults)."""
+
+    hop_s: float = Field(1.0, gt=0.0)  # Delta_t, the 1 s decision step
+    horizon_m: float = Field(500.0, gt=0.0)  # H_L
+    horizon_s: float = Field(60.0, gt=0.0)  # H_T
+    # HwH perceives the zones within this range; None: the whole map, the information every
+    # other planner gets. The extra planner "HwH_local" perceives only within H_L (Alg. 3's
+    # visibility, the mission's default).
+    visibility_m: float | None = Field(None, gt=0.0)
+    rho: float = Field(1.0, gt=0.0)
+
+
+class HeuristicsConfig(_Section):
+    """pymoo heuristics on a waypoint encoding: lateral offsets at evenly spaced stations."""
+
+    waypoints: int = Field(8, ge=1, le=40)
+    pop_size: int = Field(40, ge=4)
+    generations: int = Field(60, ge=1)
+    offset_max_m: float = Field(2000.0, gt=0.0)
+
+
+class BenchPathsConfig(_Section):
+    """Settings of `skysurf bench-paths` (SI units; boxes are [x_min, y_min, x_max, y_max])."""
+
+    instances: int = Field(30, ge=1)
+    seed: int = Field(1, ge=0)
+    gliders: int = Field(3, ge=1)
+    zones: int = Field(10, ge=0)
+    zone_radius_min_m: float = Field(200.0, gt=0.0)
+    zone_radius_max_m: float = Field(450.0, gt=0.0)
+    zone_vertices_min: int = Field(5, ge=3)
+    zone_vertices_max: int = Field(9, ge=3)
+    zone_spikiness: float = Field(0.5, ge=0.0, lt=1.0)
+    zone_gap_m: float = Field(20.0, ge=0.0)  # zones keep this apart from each other
+    region_m: _Box = (0.0, 0.0, 6000.0, 6000.0)  # the planners' bounds (the paper's RoI)
+    subarea_m: _Box = (800.0, 1400.0, 5200.0, 4600.0)  # where the zones lie
+    takeoff_zones_m: tuple[_Box, ...] = (
+        (700.0, 200.0, 1300.0, 600.0),
+        (2700.0, 200.0, 3300.0, 600.0),
+        (4700.0, 200.0, 5300.0, 600.0),
+    )
+    destination_m: tuple[float, float] = (3000.0, 5600.0)
+    dest_radius_m: float = Field(100.0, gt=0.0)
+    alt_m: float = Field(300.0, gt=0.0)  # every glider flies at this altitude (worst case)
+    airspeed_mps: float = Field(12.0, gt=0.0)  # one airspeed for every planner and the metric
+    bank_max_deg: float = Field(30.0, gt=0.0, lt=90.0)  # turn-rate limit of eq_const5
+    r_safe_m: float = Field(30.0, ge=0.0)  # 3-D safety radius between gliders
+    zone_margin_m: float = Field(30.0, ge=0.0)  # every planner keeps this from zone edges
+    budget_s: float = Field(1.0, gt=0.0)  # per glider, for every anytime planner
+    repair_rounds: int = Field(3, ge=0)  # OMPL: replans after a timed conflict
+    planners: tuple[str, ...] = ALL_PLANNERS
+    figure_instance: int = Field(0, ge=0)  # the instance drawn (the last one if fewer)
+    hwh: HwHBenchConfig = HwHBenchConfig()
+    heuristics: HeuristicsConfig = HeuristicsConfig()
+
+    @model_validator(mode="after")
+    def _rules(self) -> BenchPathsConfig:
+        if self.zone_radius_min_m > self.zone_radius_max_m:
+            raise ValueError("zone_radius_min_m must be <= zone_radius_max_m")
+        if self.zone_vertices_min > self.zone_vertices_max:
+            raise ValueError("zone_vertices_min must be <= zone_vertices_max")
+        _check_box(self.region_m, "region_m")
+        _check_box(self.subarea_m, "subarea_m")
+        for box in self.takeoff_zones_m:
+            _check_box(box, "takeoff_zones_m")
+        if len(self.takeoff_zones_m) < self.gliders:
+            raise ValueError(
+                f"takeoff_zones_m lists {len(self.takeoff_zones_m)} zones for "
+                f"{self.gliders} gliders (one each)"
+            )
+        unknown = [p for p in self.planners if p not in ALL_PLANNERS]
+        if unknown:
+            raise ValueError(f"unknown planner {unknown[0]!r}; known: {', '.join(ALL_PLANNERS)}")
+        if not self.planners:
+            raise ValueError("planners must name at least one planner")
+        return self
+
+    @property
+    def bank_max_rad(self) -> float:
+        return math.radians(self.bank_max_deg)
