@@ -145,12 +145,19 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
         "acceptance": verdict,
         "config": json.loads(cfg.model_dump_json()),
     }
-    atomic_write(out / "summary.json", json.dumps(doc, indent=2, allow_nan=False, default=_nan))
+    atomic_write(out / "summary.json", json.dumps(_no_nan(doc), indent=2, allow_nan=False))
     return doc
 
 
-def _nan(v: object) -> object:
-    return None
+def _no_nan(v: Any) -> Any:
+    """JSON has no NaN: undefined figures (never reached, not applicable) become null."""
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, dict):
+        return {k: _no_nan(x) for k, x in v.items()}
+    if isinstance(v, (list, tuple)):
+        return [_no_nan(x) for x in v]
+    return v
 
 
 def acceptance(results, cfg) -> dict[str, Any]:
