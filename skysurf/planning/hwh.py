@@ -483,7 +483,7 @@ class HwHPlanner:
         direct = int(legs[0]) == len(g.corners)
 
         # Predicted and recorded occupancy that could come within reach over the horizon.
-        t_look = cfg.look_ahead_s(cfg.v_min_mps)
+        t_look = cfg.look_ahead_s(cfg.v_cruise_mps)
         n_steps = max(n_hop, math.ceil(t_look / cfg.step_s))
         times = np.arange(n_steps + 1) * cfg.step_s
         occ = self._near(hazards(times), pos, cfg.v_max_mps * times + cfg.separation_m)
@@ -695,33 +695,48 @@ class HwHPlanner:
         target_after_hop = np.zeros((big_n, 2))
         n_hop = round(cfg.hop_s / dt)
         last = nt - 1
+        pi, two_pi = math.pi, 2.0 * math.pi
+        held = hs > 0.0
         for k in range(n_steps):
+            tgt = tg[ar, ptr]
+            dx = tgt[:, 0] - cur[:, 0]
+            dy = tgt[:, 1] - cur[:, 1]
+            dist = np.hypot(dx, dy)
             for _ in range(2):  # pass sub-destinations reached within this step (short legs)
-                d = tg[ar, ptr] - cur
-                dist = np.hypot(d[:, 0], d[:, 1])
                 adv = (dist <= step) & (ptr < last)
                 if not adv.any():
                     break
-                ptr = np.where(adv, ptr + 1, ptr)
-            d = tg[ar, ptr] - cur
-            dist = np.hypot(d[:, 0], d[:, 1])
+                ptr = ptr + adv
+                tgt = tg[ar, ptr]
+                dx = tgt[:, 0] - cur[:, 0]
+                dy = tgt[:, 1] - cur[:, 1]
+                dist = np.hypot(dx, dy)
             t = k * dt
-            want = np.where(t < hs, hp, _bearing(d[:, 0], d[:, 1]))
-            dpsi = np.clip(_wrap(want - psi), -turn, turn)
+            bearing = np.arctan2(dx, dy)
+            holding = held & (t < hs)
+            want = np.where(holding, hp, bearing) if held.any() else bearing
+            dpsi = np.clip((want - psi + pi) % two_pi - pi, -turn, turn)
             psi = psi + dpsi
-            nxt = cur + step[:, None] * np.column_stack([np.sin(psi), np.cos(psi)])
-            final = (ptr == last) & (t >= hs)
+            nxt = np.empty_like(cur)
+            nxt[:, 0] = cur[:, 0] + step * np.sin(psi)
+            nxt[:, 1] = cur[:, 1] + step * np.cos(psi)
+            final = (ptr == last) & ~holding
             if arrive_m > 0.0:
-                reach = final & (np.hypot(*(nxt - g.dest_xy).T) <= arrive_m)
+                reach = final & (
+                    np.hypot(nxt[:, 0] - g.dest_xy[0], nxt[:, 1] - g.dest_xy[1]) <= arrive_m
+                )
             else:
-                aligned = np.abs(_wrap(_bearing(d[:, 0], d[:, 1]) - psi)) < 1.0
+                aligned = np.abs((bearing - psi + pi) % two_pi - pi) < 1.0
                 snap = final & (dist <= step) & aligned
-                nxt[snap] = tg[ar, ptr][snap]
+                if snap.any():
+                    nxt[snap] = tgt[snap]
                 reach = snap
-            nxt[arrived] = cur[arrived]
+            if arrived.any():
+                nxt[arrived] = cur[arrived]
             new = reach & ~arrived
-            arrived_at[new] = k + 1
-            arrived |= reach
+            if new.any():
+                arrived_at[new] = k + 1
+                arrived |= reach
             cur = nxt
             out[:, k + 1] = cur
             psis[:, k + 1] = psi
