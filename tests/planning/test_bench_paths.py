@@ -49,6 +49,10 @@ def test_cut_at_region():
     np.testing.assert_allclose(xy[-1], [0, 900])
     xy, ok = cut_at_region([[0, 0], [0, 500]], (0, 1000), 100.0)
     assert not ok and len(xy) == 2
+    # a path that ends on the rim, a rounding error inside (Extended-RRT's steering does that)
+    end = np.array([60.0, 80.0]) * (1.0 - 4e-15)  # the old code found no entry here
+    xy, ok = cut_at_region([[600.0, 800.0], end], (0.0, 0.0), 100.0)
+    assert ok and np.hypot(*xy[-1]) == pytest.approx(100.0)
 
 
 def test_zone_violation_is_the_length_inside():

@@ -62,7 +62,7 @@ def plot_paths(
         ax.set_title(name)
         ax.set_xlabel("x east (m)")
         ax.set_ylabel("y north (m)")
-        ax.legend(loc="lower right", fontsize=7)
+        ax.legend(loc="upper left", fontsize=7)
     for ax in list(axes.flat)[len(names) :]:
         ax.axis("off")
     fig.suptitle(f"Instance {inst.index}: paths of {inst.gliders} gliders")

@@ -61,9 +61,12 @@ def cut_at_region(
         qb = 2.0 * float(f @ d)
         qc = float(f @ f) - radius_m * radius_m
         disc = qb * qb - 4.0 * qa * qc
-        if disc < 0.0:
+        ends_inside = float(np.hypot(*(b - c))) <= radius_m
+        if disc < 0.0 and not ends_inside:
             continue
-        s = (-qb - math.sqrt(disc)) / (2.0 * qa)
+        s = (-qb - math.sqrt(max(disc, 0.0))) / (2.0 * qa)
+        if ends_inside:  # rounding can put the entry a hair past an end that lies inside
+            s = min(max(s, 0.0), 1.0)
         if 0.0 <= s <= 1.0:
             return np.vstack([p[:i], a + s * d]), True
     return p, False
