@@ -18,6 +18,7 @@ import numpy as np
 from shapely import contains_xy, prepare
 from shapely.geometry import Point as _point
 from shapely.geometry import Polygon
+from shapely.ops import nearest_points
 
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
@@ -26,6 +27,7 @@ from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.cooperation.decision import Criterion
 from skysurf.fdm.glider import GliderState
+from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
 from skysurf.guidance.centring import CentringLaw, circling_radius_m
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import Route, bearing_rad, distance_m
@@ -38,9 +40,21 @@ from skysurf.planning.coverage import (
     sweep_waypoints,
     sweep_widest_edge,
 )
+from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, Occupant, ZoneMap, predict
 from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
 
 TASK_CYCLE = (Task.SWEEP, Task.EXPLORE_GLOBAL, Task.EXPAND_SWEEP, Task.EXPLORE_GLOBAL)
+# states flown on a heading: HwH plans their hops (circling states fly a bank and keep clear
+# by the stacking rules instead)
+HEADING_STATES = frozenset(
+    NAVIGATION
+    | {
+        SoarState.ENGINE,
+        SoarState.MAINTAIN_SAFETY,
+        SoarState.MISSION_ENDED,
+        SoarState.SEARCHING_ORBIT,
+    }
+)
 
 
 @dataclass(frozen=True)
@@ -67,12 +81,15 @@ class PilotConfig:
     searching_radius_m: float = 150.0
     roi_margin_m: float = 0.0
     roi_safe_margin_m: float = 200.0
+    waypoint_inset_m: float = 60.0  # waypoints lie this far inside the RoI (turns stay in)
     explore_points: int = 6
     tau_t_s: float = 30.0  # a target is monitored for tau_t after its first detection
     delta_t_s: float = 10.0  # and its map entry is refreshed at most every delta_t
     stacking: StackingRules = field(default_factory=StackingRules)  # R_safe in thermals
     no_fly: tuple[Polygon, ...] = ()  # known no-fly zones (published airspace)
-    zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone
+    zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone (2 R_safe)
+    hwh: HwHConfig | None = None  # the HwH planner between waypoints (None: fly straight)
+    zone_map: ZoneMap | None = None  # the same zones for HwH's queries
 
 
 LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
@@ -81,6 +98,23 @@ LIFT_CRITERIA = (
     Criterion("expected_strength_mps", benefit=True),
     Criterion("map_confidence", benefit=True),
 )
+
+
+def _occupant_now(r: TrafficReport, t_s: float) -> Occupant:
+    """A broadcast state as HwH's occupant, propagated from its report time to ``t_s``."""
+    occ = Occupant(
+        r.x_m, r.y_m, r.z_m, r.heading_rad, r.airspeed_mps, r.climb_mps, r.turn_rate_rad_s
+    )
+    dt = t_s - r.t_s
+    if dt <= 0.0:
+        return occ
+    x, y, z = predict(occ, [dt])[0]
+    return occ._replace(
+        x_m=float(x),
+        y_m=float(y),
+        z_m=float(z),
+        heading_rad=r.heading_rad + r.turn_rate_rad_s * dt,
+    )
 
 
 class Command(NamedTuple):
@@ -164,11 +198,26 @@ class Pilot:
         self._well_inside = region.buffer(-config.roi_safe_margin_m)
         prepare(self._inside)
         prepare(self._well_inside)
+        self._waypoint_region = region.buffer(-config.waypoint_inset_m)
+        prepare(self._waypoint_region)
         self._centroid = tuple(region.centroid.coords[0])
         self.pattern: str | None = None
         self._sweep_angle_offset_rad = 0.0
         self.sub_mission_done = False
         self.traffic: list[TrafficReport] = []  # the others' broadcast states, last tick
+        self.planner = HwHPlanner(config.hwh, config.zone_map) if config.hwh else None
+        self.hop: Hop | None = None  # HwH's hop while it departs from the straight leg
+        self.hwh_calls = 0  # planner calls (the cheap reach test skips most ticks)
+        self._evasion: Resolution | None = None
+        self.motor_paused = False
+        if config.hwh is not None:
+            h = config.hwh
+            self._avoid_cfg = AvoidanceConfig(
+                r_safe_m=h.r_safe_m,
+                # the heading channel settles in ~10 s: plan on half the limit's turn rate
+                turn_rate_rad_s=0.5 * h.turn_rate_max_rad_s,
+                speeds_mps=(h.v_min_mps, h.v_cruise_mps, h.v_max_mps),
+            )
         self.circling_since_s = math.inf
         self._zones = None
         if config.no_fly:
@@ -214,9 +263,19 @@ class Pilot:
                 q_u_m=self.cfg.q_u_m,
                 min_separation_m=2 * self.swath_m,
             )
+        pts = [self._inset(p) for p in pts]
         if self._zones is not None:  # never plan into a zone: drop waypoints near one
             pts = [p for p in pts if not contains_xy(self._zones_keep_out, p[0], p[1])]
         self.route = Route.of(pts)
+
+    def _inset(self, p: tuple[float, float]) -> tuple[float, float]:
+        """A waypoint on or near the RoI's edge moved inside by the inset, so that the turn
+        at a lane's end stays inside the RoI (the footprint still covers the edge)."""
+        inner = self._waypoint_region
+        if inner.is_empty or contains_xy(inner, p[0], p[1]):
+            return (float(p[0]), float(p[1]))
+        q = nearest_points(inner, _point(p))[0]
+        return (q.x, q.y)
 
     def _priority(self) -> np.ndarray:
         t = self._t_s
@@ -287,21 +346,24 @@ class Pilot:
     def _command(self, s: GliderState) -> Command:
         st = self.state
         pos = (s.x_m, s.y_m)
+        hop = self.hop
         if st is SoarState.ENGINE:
             target = self.route.target or self._centroid
+            heading = hop.heading_rad if hop else bearing_rad(pos, target)
+            v = hop.airspeed_mps if hop else self.cfg.climb_airspeed_mps
             return Command(
-                FlightMode.POWERED_CLIMB,
+                FlightMode.GLIDE if self.motor_paused else FlightMode.POWERED_CLIMB,
                 LateralMode.HEADING,
-                Setpoints(
-                    airspeed_mps=self.cfg.climb_airspeed_mps, heading_rad=bearing_rad(pos, target)
-                ),
+                Setpoints(airspeed_mps=v, heading_rad=heading),
             )
         if st is SoarState.MISSION_ENDED:
             c = self._centroid
+            heading = hop.heading_rad if hop else bearing_rad(pos, c)
+            v = hop.airspeed_mps if hop else self.polar.best_glide_mps
             return Command(
                 FlightMode.GLIDE,
                 LateralMode.HEADING,
-                Setpoints(airspeed_mps=self.polar.best_glide_mps, heading_rad=bearing_rad(pos, c)),
+                Setpoints(airspeed_mps=v, heading_rad=heading),
             )
         if st in (SoarState.FIRST_TURN, SoarState.EXPLOIT, SoarState.CHASE_LIFT):
             v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
@@ -319,6 +381,8 @@ class Pilot:
         if st is SoarState.SEARCHING_ORBIT and self._orbit is not None:
             heading = self._orbit_heading(pos, self._orbit.centre_xy, self.cfg.searching_radius_m)
             v = self.polar.speed_to_fly_mps(0.0)
+            if hop:
+                heading, v = hop.heading_rad, hop.airspeed_mps
             return Command(
                 FlightMode.GLIDE,
                 LateralMode.HEADING,
@@ -326,6 +390,7 @@ class Pilot:
             )
         # navigation: glide to the target at the MacCready speed
         if st is SoarState.MAINTAIN_SAFETY:  # back in via the route (inside by construction)
+            self.route.advance(pos)
             target = self.route.target or self._centroid
         elif st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
@@ -333,6 +398,12 @@ class Pilot:
         else:
             self.route.advance(pos)
             target = self.route.target or self._centroid
+        if hop:
+            return Command(
+                FlightMode.GLIDE,
+                LateralMode.HEADING,
+                Setpoints(airspeed_mps=hop.airspeed_mps, heading_rad=hop.heading_rad),
+            )
         mc = self.cfg.macready_mps if s.alt_m > self.cfg.thresholds.z_m else 0.0
         v = self.polar.speed_to_fly_mps(mc, netto_mps=min(self._netto_mps, 0.0))
         return Command(
@@ -374,7 +445,109 @@ class Pilot:
         if d is not None:
             self._on_leave(s, d[0])
             self._switch(s, d[0], d[1])
+        self._plan_hop(s)
         return self.transitions_since(s.t_s)
+
+    # ---- HwH between waypoints (maintain safety) ---------------------------------------
+    def _destination_xy(self, s: GliderState) -> tuple[float, float]:
+        st = self.state
+        if st is SoarState.MISSION_ENDED:
+            return self._centroid
+        if st is SoarState.SEARCHING_ORBIT and self._orbit is not None:
+            h = self._orbit_heading((s.x_m, s.y_m), self._orbit.centre_xy, 150.0)
+            return (s.x_m + 100.0 * math.sin(h), s.y_m + 100.0 * math.cos(h))
+        if st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
+            f = self.lift_map.get(self._target_feature)
+            if f is not None:
+                return (f.x_m, f.y_m)
+        return self.route.target or self._centroid
+
+    def _plan_hop(self, s: GliderState) -> None:
+        """One step of HwH when another glider can come within reach over the horizon or a
+        zone is in sight (otherwise the glider flies its straight leg, no planner call), then
+        the short-horizon separation check of whatever is about to be flown."""
+        self.hop = None
+        self.motor_paused = False
+        if self.planner is None or self.state not in HEADING_STATES:
+            self._evasion = None
+            return
+        cfg = self.planner.cfg
+        horizon_s = cfg.look_ahead_s(max(s.tas_mps, cfg.v_min_mps))
+        near: list[Occupant] = []  # every glider within reach (the separation check)
+        give_way_to: list[Occupant] = []  # HwH plans around these (right of way)
+        lower: list[Occupant] = []  # gliders of lower id (a powered climb pauses for them)
+        for r in self.traffic:
+            reach = (cfg.v_max_mps + r.airspeed_mps) * horizon_s + cfg.separation_m
+            if abs(r.x_m - s.x_m) >= reach or abs(r.y_m - s.y_m) >= reach:
+                continue
+            occ = _occupant_now(r, s.t_s)
+            near.append(occ)
+            if r.glider_id < self.id:
+                lower.append(occ)
+            # right of way: a circling glider and a glider of lower id stand on; this one
+            # plans around them (prioritised, so that two gliders never mirror each other)
+            if r.circling or r.glider_id < self.id:
+                give_way_to.append(occ)
+                if abs(occ.turn_rate_rad_s) > 0.05 and not r.circling:
+                    give_way_to.append(occ._replace(turn_rate_rad_s=0.0))  # it may stop turning
+        zones_near = self._zones is not None and bool(
+            self._zones.distance(_point(s.x_m, s.y_m)) < cfg.visibility
+        )
+        if not near and not zones_near:
+            self._evasion = None
+            return
+        dx, dy = self._destination_xy(s)
+        own = Occupant(
+            s.x_m,
+            s.y_m,
+            s.alt_m,
+            s.heading_rad,
+            s.tas_mps,
+            s.vu_mps,
+            9.80665 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0),
+        )
+        self.hwh_calls += 1
+        hop = self.planner.next_hop(own, (dx, dy, s.alt_m), give_way_to)
+        if hop.reason not in ("free", "arrived"):
+            self.hop = hop
+        self._check_separation(s, own, near, (dx, dy))
+        # a powered climb side by side with a glider of lower id: pause the motor so that
+        # height separates them while the evasion turns away
+        self.motor_paused = self._evasion is not None and any(
+            math.hypot(o.x_m - s.x_m, o.y_m - s.y_m) < 150.0
+            and abs(o.z_m - s.alt_m) < self._avoid_cfg.separation_m + 10.0
+            for o in lower
+        )
+
+    def _check_separation(self, s: GliderState, own: Occupant, others, dest_xy) -> None:
+        """The short-horizon check of the heading about to be flown (guidance.avoidance),
+        against every glider near (both sides act, each preferring a turn to the right);
+        an evasion replaces HwH's hop while the planned heading would break R_safe."""
+        acfg = self._avoid_cfg
+        reach = 2.0 * max(acfg.speeds_mps) * acfg.horizon_s + acfg.separation_m
+        near = [o for o in others if math.hypot(o.x_m - s.x_m, o.y_m - s.y_m) < reach]
+        if not near:
+            self._evasion = None
+            return
+        if self.hop is not None:
+            heading, v = self.hop.heading_rad, self.hop.airspeed_mps
+        else:
+            heading = bearing_rad((s.x_m, s.y_m), dest_xy)
+            v = s.tas_mps
+        res = resolve(
+            Track(*own),
+            [Track(*o) for o in near],
+            heading,
+            v,
+            acfg,
+            self._evasion,
+            keep_out=self._zones_keep_out if self._zones is not None else None,
+        )
+        if res.heading_rad == heading and res.airspeed_mps == v:
+            self._evasion = None
+            return
+        self._evasion = res
+        self.hop = Hop((s.x_m, s.y_m, s.alt_m), res.airspeed_mps, res.heading_rad, True, "avoid")
 
     def transitions_since(self, t_s: float) -> list[Transition]:
         out = []

@@ -375,6 +375,10 @@ class SoaringConfig(_Section):
     lambda_penalty: Float = Field(1.0, ge=0.0)
     radio_range_m: Float = Field(4000.0, gt=0.0)
     r_safe_m: Float = Field(30.0, ge=0.0)
+    hwh: Bool = True  # HwH plans between waypoints (collision and no-fly avoidance)
+    hwh_horizon_m: Float = Field(500.0, gt=0.0)  # H_L
+    hwh_horizon_s: Float = Field(60.0, gt=0.0)  # H_T
+    hwh_rho: Float = Field(1.0, gt=0.0)  # rho of Eq. path1
     q_u_m: Float = Field(1000.0, gt=0.0)
     lift_grid_cell_m: Float = Field(200.0, gt=0.0)
 

@@ -14,6 +14,7 @@ from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 
+from shapely import contains_xy, prepare
 from shapely.geometry import Polygon
 
 from skysurf.agent.pilot import Command, Pilot, PilotConfig
@@ -26,12 +27,14 @@ from skysurf.errors import FDMDivergedError, InputError
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.planning.hwh import HwHConfig
 from skysurf.sensors import radio
 from skysurf.sensors.camera import Camera
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.rates import Rates
 from skysurf.sim.recorder import Recorder
 from skysurf.sim.seeds import jsbsim_seed, stream
+from skysurf.world.nofly import NoFlyZones
 from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import Thermal, ThermalField, spawn_thermals
 
@@ -106,6 +109,10 @@ class Mission:
         self.field = ThermalField(self.thermals, self.wind_en)
         self.targets = self._targets()
         self.target_field = TargetField(self.targets)
+        self.zones = NoFlyZones(
+            [z.polygon for z in sc.no_fly],
+            [z.name or f"zone-{k + 1}" for k, z in enumerate(sc.no_fly)],
+        )
         self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
         self.polar = polar_model(self.aircraft_dir)
         self.runs = [
@@ -123,6 +130,10 @@ class Mission:
         self.manager = _Manager(self) if self.strategy.manager else None
         # pairs inside R_safe now: (closest distance, its time)
         self._close: dict[tuple[int, int], tuple[float, float]] = {}
+        self._zone_union = self.zones.union if len(self.zones) else None
+        if self._zone_union is not None:
+            prepare(self._zone_union)
+        self._in_zone: set[int] = set()
         self._faults = {}  # glider id -> its first injected fault
         for f in sorted(sc.faults, key=lambda f: f.at_s):
             self._faults.setdefault(f.glider, f)
@@ -132,6 +143,7 @@ class Mission:
             "overlap": 0,
             "turn_viol": 0,
             "min_sep_m": math.inf,
+            "zone_s": 0.0,
             "messages": 0,
         }
 
@@ -220,6 +232,8 @@ class Mission:
             climb_airspeed_mps=g.metadata.limits.airspeed_min_mps + 3.5,
             stacking=StackingRules(r_safe_m=so.r_safe_m),
             no_fly=tuple(z.polygon for z in sc.no_fly),
+            hwh=self._hwh_config(g) if so.hwh else None,
+            zone_map=self.zones if len(self.zones) else None,
         )
         pilot = Pilot(
             i + 1,
@@ -232,6 +246,26 @@ class Mission:
             turn_direction=1 if i % 2 == 0 else -1,
         )
         return GliderRun(i, g, ap, pilot)
+
+    def _hwh_config(self, g: Glider) -> HwHConfig:
+        """HwH for this airframe: airspeeds from its polar and limits, the turn-rate limit of
+        eq_const5 at the circling bank, horizons and R_safe from the scenario."""
+        so, lim = self.scenario.soaring, g.metadata.limits
+        cruise = self.polar.best_glide_mps
+        return HwHConfig.from_bank(
+            bank_max_rad=math.radians(30.0),
+            v_min_mps=max(lim.airspeed_min_mps, self.polar.min_sink_speed_mps),
+            v_max_mps=min(lim.airspeed_max_mps, 1.5 * cruise),
+            v_cruise_mps=cruise,
+            hop_s=6.0,  # the heading HwH returns is where its trajectory points 6 s on
+            horizon_m=so.hwh_horizon_m,
+            horizon_s=so.hwh_horizon_s,
+            r_safe_m=so.r_safe_m,
+            rho=so.hwh_rho,
+            # corners are rounded by the turn: plan twice R_safe off a zone's edge (the
+            # pilot's keep-out for waypoints and circles), so the flown track stays out
+            zone_margin_m=2.0 * so.r_safe_m,
+        )
 
     # ---- flying ------------------------------------------------------------------------
     def _apply(self, gr: GliderRun, cmd: Command) -> None:
@@ -301,6 +335,15 @@ class Mission:
         active = self.loop.active
         pts = [(i, p) for i, p in enumerate(where) if p is not None and active[i]]
         c = self._constraints
+        if self._zone_union is not None:
+            for i, p in pts:
+                if contains_xy(self._zone_union, p[0], p[1]):
+                    c["zone_s"] += 1.0 / self.rates.guidance_hz
+                    if i not in self._in_zone:
+                        self._in_zone.add(i)
+                        self.recorder.event(t_s, i + 1, "no_fly", reason="entered a no-fly zone")
+                else:
+                    self._in_zone.discard(i)
         for a in range(len(pts)):
             i, pi = pts[a]
             for b in range(a + 1, len(pts)):
@@ -483,6 +526,10 @@ class Mission:
             "network_connected_frac": c["connected"] / n,
             "fov_overlap_frac": c["overlap"] / n,
             "min_separation_m": c["min_sep_m"] if math.isfinite(c["min_sep_m"]) else None,
+            "separation_violations": sum(
+                1 for _ in self.recorder.events if _[2] == "separation"
+            ),
+            "no_fly_glider_s": round(c["zone_s"], 6),
             "turn_rate_violation_glider_s": c["turn_viol"],
             "lift_messages_delivered": c["messages"],
         }

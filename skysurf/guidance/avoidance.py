@@ -1,0 +1,188 @@
+"""The last line of "maintain safety": a short-horizon check of the heading about to be flown
+against the others' predicted tracks, and a heading and airspeed that keep R_safe when it fails.
+
+HwH plans the hops between waypoints over its horizon (H_T = 60 s); its predictions of other
+gliders that are themselves manoeuvring change from one decision tick to the next. This layer
+looks 30 s ahead only, flies every candidate as a turn at the turn-rate limit onto a heading
+followed by a straight leg, predicts every other glider both on its current turn and straight
+(it may stop turning at any moment), and keeps the previous evasion while it is still safe, so
+that an evasion is flown through instead of being re-decided every second.
+
+Vectorised over candidates x times (numpy); brain-side, no world imports.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import NamedTuple
+
+import numpy as np
+from numpy.typing import NDArray
+from shapely import contains_xy
+
+G_MPS2 = 9.80665
+
+
+class Track(NamedTuple):
+    """A glider's state for prediction (SI; heading true, clockwise; turn rate + = right)."""
+
+    x_m: float
+    y_m: float
+    z_m: float
+    heading_rad: float
+    airspeed_mps: float
+    climb_mps: float
+    turn_rate_rad_s: float = 0.0
+
+
+@dataclass(frozen=True)
+class AvoidanceConfig:
+    """Horizon, separation and the candidate set (defaults: R_safe 30 m + 20 m buffer)."""
+
+    r_safe_m: float = 30.0
+    buffer_m: float = 20.0
+    horizon_s: float = 30.0
+    step_s: float = 1.0
+    turn_rate_rad_s: float = 0.6  # own turn-rate limit (eq_const5 at the planning bank)
+    headings: int = 24  # candidate headings, evenly spaced
+    speeds_mps: tuple[float, ...] = (7.5, 8.3, 11.0)
+    keep_bonus_rad: float = 0.3  # the previous evasion wins ties up to this much deviation
+    lag_s: float = 2.0  # the autopilot keeps the current turn this long before a new heading
+
+    @property
+    def separation_m(self) -> float:
+        return self.r_safe_m + self.buffer_m
+
+
+class Resolution(NamedTuple):
+    heading_rad: float
+    airspeed_mps: float
+    min_distance_m: float  # over the horizon, against every prediction
+    safe: bool
+
+
+def _times(cfg: AvoidanceConfig) -> NDArray[np.float64]:
+    return np.arange(0.0, cfg.horizon_s + 1e-9, cfg.step_s)
+
+
+def predictions(others: Sequence[Track], times: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(k, n, 3) predicted positions: each other glider on its turn and, if turning, straight."""
+    out = []
+    for o in others:
+        rates = (o.turn_rate_rad_s, 0.0) if abs(o.turn_rate_rad_s) > 0.02 else (0.0,)
+        for w in rates:
+            out.append(
+                _arc(o.x_m, o.y_m, o.heading_rad, o.airspeed_mps, w, times, o.z_m, o.climb_mps)
+            )
+    return np.array(out).reshape(len(out), len(times), 3)
+
+
+def _arc(x, y, psi, v, w, t, z, climb) -> NDArray[np.float64]:
+    if abs(w) < 1e-9:
+        dx, dy = v * t * math.sin(psi), v * t * math.cos(psi)
+    else:
+        dx = v / w * (math.cos(psi) - np.cos(psi + w * t))
+        dy = v / w * (np.sin(psi + w * t) - math.sin(psi))
+    return np.stack([x + dx, y + dy, z + climb * t], axis=-1)
+
+
+def own_tracks(
+    own: Track, headings: NDArray[np.float64], speeds: NDArray[np.float64], cfg: AvoidanceConfig
+) -> NDArray[np.float64]:
+    """(m, n, 3) own positions for each (heading, speed): the current turn held for the
+    autopilot's lag, then a turn at the limit onto the heading, then straight."""
+    t = _times(cfg)
+    lag = min(cfg.lag_s, float(t[-1]))
+    if lag > 0.0:
+        first = _arc(
+            own.x_m,
+            own.y_m,
+            own.heading_rad,
+            own.airspeed_mps,
+            own.turn_rate_rad_s,
+            t[t <= lag],
+            own.z_m,
+            own.climb_mps,
+        )
+        end = first[-1]
+        after = own._replace(
+            x_m=float(end[0]),
+            y_m=float(end[1]),
+            z_m=float(end[2]),
+            heading_rad=own.heading_rad + own.turn_rate_rad_s * lag,
+        )
+        rest_cfg = AvoidanceConfig(
+            **{**cfg.__dict__, "horizon_s": cfg.horizon_s - lag, "lag_s": 0.0}
+        )
+        n_first = first.shape[0]
+        rest = own_tracks(after, headings, speeds, rest_cfg)[:, 1:, :]
+        head = np.broadcast_to(first, (len(headings), n_first, 3))
+        out = np.concatenate([head, rest], axis=1)
+        return out[:, : len(t), :]
+    dpsi = (headings - own.heading_rad + math.pi) % (2.0 * math.pi) - math.pi
+    w = np.where(dpsi >= 0.0, cfg.turn_rate_rad_s, -cfg.turn_rate_rad_s)
+    t_turn = np.abs(dpsi) / cfg.turn_rate_rad_s
+    tt = np.minimum(t[None, :], t_turn[:, None])  # time spent turning
+    ts = t[None, :] - tt  # time spent straight
+    v = speeds[:, None]
+    psi0 = own.heading_rad
+    ww = w[:, None]
+    safe_w = np.where(np.abs(ww) < 1e-12, 1.0, ww)
+    dx_turn = v / safe_w * (math.cos(psi0) - np.cos(psi0 + ww * tt))
+    dy_turn = v / safe_w * (np.sin(psi0 + ww * tt) - math.sin(psi0))
+    psi1 = psi0 + ww * tt
+    x = own.x_m + dx_turn + v * ts * np.sin(psi1)
+    y = own.y_m + dy_turn + v * ts * np.cos(psi1)
+    z = own.z_m + own.climb_mps * t[None, :] * np.ones_like(v)
+    return np.stack([x, y, z], axis=-1)
+
+
+def min_distances(tracks: NDArray[np.float64], preds: NDArray[np.float64]) -> NDArray[np.float64]:
+    """Minimum 3-D distance of each own track (m, n, 3) to every prediction (k, n, 3)."""
+    if preds.shape[0] == 0:
+        return np.full(tracks.shape[0], np.inf)
+    d = tracks[:, None, :, :] - preds[None, :, :, :]
+    return np.sqrt((d * d).sum(-1)).min(axis=(1, 2))
+
+
+def resolve(
+    own: Track,
+    others: Sequence[Track],
+    preferred_heading_rad: float,
+    preferred_speed_mps: float,
+    cfg: AvoidanceConfig,
+    previous: Resolution | None = None,
+    keep_out=None,
+) -> Resolution:
+    """The heading and airspeed to fly now: the preferred ones if they keep the separation over
+    the horizon; else the previous evasion if it still does (within ``keep_bonus_rad``); else
+    the safe candidate closest to the preferred heading; else the one that stays farthest."""
+    preds = predictions(others, _times(cfg))
+    pref = own_tracks(own, np.array([preferred_heading_rad]), np.array([preferred_speed_mps]), cfg)
+    d_pref = float(min_distances(pref, preds)[0])
+    if d_pref >= cfg.separation_m:
+        return Resolution(preferred_heading_rad, preferred_speed_mps, d_pref, True)
+    hs = np.linspace(0.0, 2.0 * math.pi, cfg.headings, endpoint=False)
+    if previous is not None:
+        hs = np.append(hs, previous.heading_rad % (2.0 * math.pi))
+    speeds = np.array(cfg.speeds_mps)
+    H, V = np.meshgrid(hs, speeds, indexing="ij")
+    H, V = H.ravel(), V.ravel()
+    tracks = own_tracks(own, H, V, cfg)
+    d = min_distances(tracks, preds)
+    if keep_out is not None:  # a candidate that enters a zone's keep-out is no escape
+        inside = contains_xy(keep_out, tracks[..., 0], tracks[..., 1]).any(axis=1)
+        d = np.where(inside, -1.0, d)
+    signed = (H - preferred_heading_rad + math.pi) % (2.0 * math.pi) - math.pi
+    dev = np.abs(signed)
+    # a small preference for turning right: two gliders avoiding each other head-on both
+    # turn right (the rule of the air) instead of mirroring each other
+    cost = dev + 0.15 * (signed < 0.0) + 0.02 * np.abs(V - preferred_speed_mps)
+    if previous is not None:
+        keep = np.abs((H - previous.heading_rad + math.pi) % (2.0 * math.pi) - math.pi) < 1e-9
+        cost = np.where(keep, cost - cfg.keep_bonus_rad, cost)
+    ok = d >= cfg.separation_m
+    i = int(np.argmin(np.where(ok, cost, np.inf))) if ok.any() else int(np.argmax(d))
+    return Resolution(float(H[i]), float(V[i]), float(d[i]), bool(ok[i]))

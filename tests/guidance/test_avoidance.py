@@ -1,0 +1,76 @@
+"""The short-horizon separation check on hand-built encounters."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from shapely.geometry import box
+
+from skysurf.guidance.avoidance import (
+    AvoidanceConfig,
+    Track,
+    min_distances,
+    own_tracks,
+    predictions,
+    resolve,
+)
+
+CFG = AvoidanceConfig(r_safe_m=30.0, turn_rate_rad_s=0.35, speeds_mps=(7.5, 8.3, 11.0))
+
+
+def test_a_straight_track_and_a_circle_are_predicted_exactly():
+    t = np.array([0.0, 10.0])
+    (line,) = predictions([Track(0.0, 0.0, 500.0, math.pi / 2, 10.0, -1.0)], t)
+    np.testing.assert_allclose(line[-1], [100.0, 0.0, 490.0], atol=1e-9)
+    w = 0.5  # a right turn: both hypotheses (the turn, and straight on)
+    circ, straight = predictions([Track(0.0, 0.0, 500.0, 0.0, 10.0, 0.0, w)], t)
+    centre = np.array([10.0 / w, 0.0])  # turning right from north: the centre lies east
+    assert np.hypot(*(circ[-1, :2] - centre)) == pytest.approx(10.0 / w)
+    np.testing.assert_allclose(straight[-1], [0.0, 100.0, 500.0], atol=1e-9)
+
+
+def test_own_tracks_turn_onto_the_heading_then_fly_straight():
+    cfg = AvoidanceConfig(turn_rate_rad_s=0.5, lag_s=0.0, horizon_s=20.0)
+    (tr,) = own_tracks(
+        Track(0.0, 0.0, 500.0, 0.0, 10.0, 0.0), np.array([math.pi / 2]), np.array([10.0]), cfg
+    )
+    # a quarter turn at 0.5 rad/s takes pi s; afterwards the track runs due east
+    assert tr[-1, 1] == pytest.approx(tr[10, 1], abs=1e-9)
+    assert tr[-1, 0] - tr[10, 0] == pytest.approx(10.0 * (20.0 - 10.0), rel=1e-9)
+
+
+def test_the_preferred_heading_is_kept_when_it_is_safe():
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    far = Track(2000.0, 0.0, 500.0, math.pi, 8.3, -0.6)
+    r = resolve(own, [far], 0.0, 8.3, CFG)
+    assert r.safe and r.heading_rad == 0.0 and r.airspeed_mps == 8.3
+
+
+def test_a_head_on_encounter_is_resolved_to_the_right_with_r_safe():
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
+    straight = own_tracks(own, np.array([0.0]), np.array([8.3]), CFG)
+    assert min_distances(straight, predictions([other], np.arange(0.0, 31.0)))[0] < 5.0
+    r = resolve(own, [other], 0.0, 8.3, CFG)
+    assert r.safe and r.min_distance_m >= CFG.separation_m
+    assert 0.0 < r.heading_rad < math.pi  # a turn to the right (east)
+
+
+def test_an_escape_into_a_keep_out_is_refused():
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
+    east = box(20.0, -500.0, 1000.0, 500.0)  # everything to the right is a zone
+    r = resolve(own, [other], 0.0, 8.3, CFG, keep_out=east)
+    tr = own_tracks(own, np.array([r.heading_rad]), np.array([r.airspeed_mps]), CFG)[0]
+    assert r.safe and (tr[:, 0] < 20.0).all()
+
+
+def test_the_previous_evasion_is_kept_while_it_stays_safe():
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
+    first = resolve(own, [other], 0.0, 8.3, CFG)
+    left = first._replace(heading_rad=(-first.heading_rad) % (2 * math.pi))
+    again = resolve(own, [other], 0.0, 8.3, CFG, previous=left)
+    assert again.heading_rad == pytest.approx(left.heading_rad)
