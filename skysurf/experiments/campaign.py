@@ -306,6 +306,9 @@ class RunRecord:
         for k, v in self.summary.items():
             if k not in row and (v is None or isinstance(v, str | int | float | bool)):
                 row[k] = v
+        for k, v in (self.summary.get("constraints") or {}).items():  # flattened: min sep, ...
+            if k not in row and (v is None or isinstance(v, int | float | bool)):
+                row[k] = v
         return row
 
     def glider_rows(self) -> list[dict]:
