@@ -1,0 +1,91 @@
+"""`tune`: one method, one channel, one budget, one seed -> a `TuningResult`."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+
+from skysurf.fdm.airframe import Airframe
+from skysurf.tuning.baselines import run_default, run_nsga3, run_remo
+from skysurf.tuning.dlnt import DLnT, DLnTConfig
+from skysurf.tuning.episode import EpisodeConfig
+from skysurf.tuning.problem import TuningProblem
+from skysurf.tuning.reference import TRAIN, Reference
+from skysurf.tuning.results import TuningResult, select_best
+from skysurf.tuning.space import CHANNELS
+
+METHODS = ("dlnt", "nsga3", "remo", "default", "nsga3_warm")
+
+
+def tune(
+    channel: str,
+    method: str,
+    budget: int,
+    seed: int,
+    *,
+    airframe: Airframe | str | None = None,
+    start_gains: Mapping[str, float] | None = None,
+    reference: Reference = TRAIN,
+    episode: EpisodeConfig | None = None,
+    dlnt: DLnTConfig | None = None,
+    constrained: bool = True,
+    check_steps: bool = True,
+    shortlist: int = 30,
+) -> TuningResult:
+    """Tune `channel`'s gains with `method` in `budget` evaluations on `reference`.
+
+    An evaluation is one episode on the reference plus (if `constrained`) the step tests of
+    the channels the gains act on; `check_steps` flies all five tests for the selected gains.
+    """
+    if channel not in CHANNELS:
+        raise ValueError(f"unknown channel {channel!r}; one of {', '.join(CHANNELS)}")
+    if method not in METHODS:
+        raise ValueError(f"unknown method {method!r}; one of {', '.join(METHODS)}")
+    if budget < 1:
+        raise ValueError("the budget is at least one episode")
+    if seed is None:
+        raise ValueError("a seed is required (None is not a seed)")
+    t0 = time.perf_counter()
+    problem = TuningProblem(
+        channel,
+        budget,
+        reference=reference,
+        airframe=airframe,
+        start_gains=start_gains,
+        episode=episode or EpisodeConfig(),
+        constrained=constrained,
+    )
+    if method == "dlnt":
+        info = DLnT(problem, seed, dlnt).run().to_dict()
+    elif method == "nsga3":
+        info = run_nsga3(problem, seed)
+    elif method == "nsga3_warm":
+        info = run_nsga3(problem, seed, warm=True)
+    elif method == "remo":
+        info = run_remo(problem, seed)
+    else:
+        info = run_default(problem, seed)
+    info["requests"] = problem.requests
+    checks = problem.check_wall_s
+    sel = select_best(problem, shortlist=shortlist, check_steps=check_steps)
+    start = {n: float(problem.start_gains[n]) for n in problem.space.names}
+    start_agg = problem.fly(start, reference).aggregate
+    walls = problem.episode_wall_s
+    return TuningResult(
+        method=method,
+        channel=channel,
+        seed=int(seed),
+        budget=int(budget),
+        history=problem.history(),
+        start_gains=start,
+        best_gains=sel.gains,
+        best_eval=sel.eval_index,
+        train_aggregate=sel.train_aggregate if sel.eval_index >= 0 else start_agg,
+        start_train_aggregate=start_agg,
+        steps=sel.steps,
+        checked=sel.checked,
+        wall_s=time.perf_counter() - t0,
+        episode_wall_s=sum(walls) / len(walls) if walls else 0.0,
+        step_check_wall_s=sum(checks) / len(checks) if checks else 0.0,
+        info=info,
+    )
