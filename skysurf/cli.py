@@ -261,6 +261,9 @@ def build_parser() -> argparse.ArgumentParser:
     from skysurf import cli_paths
 
     cli_paths.register(sub)
+    from skysurf import cli_tune
+
+    cli_tune.register(sub)
     return p
 
 
