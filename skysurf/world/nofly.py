@@ -209,6 +209,13 @@ class NoFlyZones:
         self._corners[key] = out
         return out
 
+    def visible_corners(
+        self, x_m: float, y_m: float, range_m: float, margin_m: float
+    ) -> NDArray[np.float64]:
+        """Corners of the zones perceived from (x, y) within ``range_m`` (HwH's search space)."""
+        idx = self.within(x_m, y_m, range_m)
+        return self.subset(idx).corners(margin_m) if idx else np.zeros((0, 2))
+
     def zone_of_corners(self, margin_m: float) -> NDArray[np.int64]:
         """For each corner of :meth:`corners`, the index of the zone it was built around."""
         pts = self.corners(margin_m)

@@ -57,6 +57,14 @@ def test_corners_are_outside_the_margin_and_their_edges_clear(square):
     assert legs.all()
 
 
+def test_visible_corners_only_of_perceived_zones():
+    z = NoFlyZones([SQUARE, [(1000, 0), (1100, 0), (1100, 100), (1000, 100)]])
+    near = z.visible_corners(-100.0, 50.0, 500.0, 30.0)
+    assert len(near) > 0 and np.all(near[:, 0] < 500.0)
+    assert len(z.visible_corners(-100.0, 50.0, 2000.0, 30.0)) == len(z.corners(30.0))
+    assert len(z.visible_corners(-3000.0, 50.0, 500.0, 30.0)) == 0
+
+
 def test_inflated_merges_overlapping_zones():
     a = [(0, 0), (10, 0), (10, 10), (0, 10)]
     b = [(30, 0), (40, 0), (40, 10), (30, 10)]
