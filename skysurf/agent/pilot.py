@@ -226,6 +226,8 @@ class Pilot:
             self._zones = union_all(list(config.no_fly))
             self._zones_keep_out = self._zones.buffer(config.zone_margin_m)
             prepare(self._zones_keep_out)
+            self._zones_no_go = self._zones.buffer(0.2 * config.zone_margin_m)
+            prepare(self._zones_no_go)
 
     # ---- the route ---------------------------------------------------------------------
     def _new_route(self, s: GliderState) -> None:
@@ -542,6 +544,7 @@ class Pilot:
             acfg,
             self._evasion,
             keep_out=self._zones_keep_out if self._zones is not None else None,
+            no_go=self._zones_no_go if self._zones is not None else None,
         )
         if res.heading_rad == heading and res.airspeed_mps == v:
             self._evasion = None

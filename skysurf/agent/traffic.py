@@ -6,7 +6,9 @@ Two rules keep gliders that share one thermal at least R_safe apart in 3-D (pape
 assumption 4, paper-notes section 3: "stacked vertically rather than circling 30 m apart"):
 
 - :func:`crowded`: a glider does not start circling where another already circles within
-  the stacking band (``|dz| < R_safe + entry margin``): no room to stack, lift rejected.
+  the stacking band (``|dz| < R_safe + entry margin``): no room to stack, lift rejected;
+  nor within ``passing_m`` of a glider passing by in that band (a circle started next to it
+  leaves it no room to evade).
 - :func:`must_yield`: of two gliders circling together whose vertical gap shrinks below
   ``R_safe + yield margin``, the one that started circling later leaves (ties: the higher id).
 """
@@ -43,6 +45,7 @@ class StackingRules:
     same_thermal_m: float = 150.0  # circling gliders closer than this share a thermal
     entry_margin_m: float = 20.0  # vertical room beyond R_safe needed to join
     yield_margin_m: float = 10.0  # vertical gap beyond R_safe below which one leaves
+    passing_m: float = 120.0  # nor does it start a circle this close to a passing glider
 
 
 def _near(a_xy: tuple[float, float], r: TrafficReport, dist_m: float) -> bool:
@@ -58,9 +61,10 @@ def crowded(
     """The glider that already circles here within the stacking band, if any."""
     band = rules.r_safe_m + rules.entry_margin_m
     for r in traffic:
-        if r.glider_id == own_id or not r.circling:
+        if r.glider_id == own_id:
             continue
-        if _near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band:
+        reach = rules.same_thermal_m if r.circling else rules.passing_m
+        if _near(xyz[:2], r, reach) and abs(r.z_m - xyz[2]) < band:
             return r
     return None
 

@@ -32,6 +32,7 @@ from shapely.geometry import LineString, Point, Polygon
 from shapely.validation import explain_validity
 
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
+from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.sim.rates import Rates
 from skysurf.world.thermals import Thermal, ThermalSpawnConfig, mature_thermal
 
@@ -457,6 +458,7 @@ class Scenario(_Section):
     output: OutputConfig = OutputConfig()
     no_fly: tuple[NoFlyZone, ...] = ()
     faults: tuple[FaultSpec, ...] = ()
+    bench_paths: BenchPathsConfig | None = None  # `skysurf bench-paths` settings
 
     @field_validator("strategy")
     @classmethod

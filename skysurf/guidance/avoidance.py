@@ -155,6 +155,7 @@ def resolve(
     cfg: AvoidanceConfig,
     previous: Resolution | None = None,
     keep_out=None,
+    no_go=None,
 ) -> Resolution:
     """The heading and airspeed to fly now: the preferred ones if they keep the separation over
     the horizon; else the previous evasion if it still does (within ``keep_bonus_rad``); else
@@ -172,14 +173,16 @@ def resolve(
     H, V = H.ravel(), V.ravel()
     tracks = own_tracks(own, H, V, cfg)
     d = min_distances(tracks, preds)
-    if keep_out is not None:  # a candidate that enters a zone's keep-out is no escape
-        inside = contains_xy(keep_out, tracks[..., 0], tracks[..., 1]).any(axis=1)
+    if no_go is not None:  # a candidate that enters a zone is no escape at all
+        inside = contains_xy(no_go, tracks[..., 0], tracks[..., 1]).any(axis=1)
         d = np.where(inside, -1.0, d)
     signed = (H - preferred_heading_rad + math.pi) % (2.0 * math.pi) - math.pi
     dev = np.abs(signed)
     # a small preference for turning right: two gliders avoiding each other head-on both
     # turn right (the rule of the air) instead of mirroring each other
     cost = dev + 0.15 * (signed < 0.0) + 0.02 * np.abs(V - preferred_speed_mps)
+    if keep_out is not None:  # time spent in a zone's keep-out margin costs (soft)
+        cost = cost + 2.0 * contains_xy(keep_out, tracks[..., 0], tracks[..., 1]).mean(axis=1)
     if previous is not None:
         keep = np.abs((H - previous.heading_rad + math.pi) % (2.0 * math.pi) - math.pi) < 1e-9
         cost = np.where(keep, cost - cfg.keep_bonus_rad, cost)

@@ -25,7 +25,9 @@ def _report(gid, x, y, z, circling=True, since=100.0):
         (100.0, 51.0, True, False),  # room to stack above
         (100.0, -51.0, True, False),  # ... or below
         (160.0, 0.0, True, False),  # another thermal
-        (0.0, 0.0, False, False),  # a glider passing through is HwH's business
+        (0.0, 0.0, False, True),  # a glider passing right here: no circle next to it
+        (130.0, 0.0, False, False),  # ... but one passing 130 m away is HwH's business
+        (100.0, 0.0, False, True),
     ],
 )
 def test_crowded(dx, dz, circling, expected):

@@ -331,8 +331,15 @@ def test_the_battery_panel_draws_the_reserve(data):
 
 
 def test_constraints_come_from_the_run_summaries_unless_the_aggregate_has_them(campaign, tmp_path):
-    assert "min_separation_m" not in pd.read_parquet(campaign / "runs.parquet")
-    d = cr.load_campaign_data(campaign)
+    # the campaign writes them flattened into runs.parquet; without the columns (an older
+    # campaign), the report reads each run's summary.json
+    older = tmp_path / "older"
+    shutil.copytree(campaign, older, ignore=shutil.ignore_patterns(REPORT_DIR))
+    runs = pd.read_parquet(older / "runs.parquet")
+    assert "min_separation_m" in runs and "network_connected_frac" in runs
+    cols = ["network_connected_frac", "fov_overlap_frac", "min_separation_m"]
+    runs.drop(columns=[c for c in cols if c in runs]).to_parquet(older / "runs.parquet")
+    d = cr.load_campaign_data(older)
     exp = _expected(campaign, cr.METRICS["network_connected_pct"])
     got = d.values(cr.METRICS["network_connected_pct"])
     np.testing.assert_allclose(np.sort(got.value), np.sort(exp.value))
@@ -353,6 +360,9 @@ def test_a_campaign_without_constraints_says_so_in_the_panel(campaign, tmp_path)
         s = json.loads(path.read_text())
         s.pop("constraints")
         path.write_text(json.dumps(s))
+    runs = pd.read_parquet(copy / "runs.parquet")
+    cols = ["network_connected_frac", "fov_overlap_frac", "min_separation_m"]
+    runs.drop(columns=[c for c in cols if c in runs]).to_parquet(copy / "runs.parquet")
     spec = next(s for s in cr.CAMPAIGN_FIGURES if s.stem == "box_constraints")
     fig = cr.box_figure(cr.load_campaign_data(copy), spec)
     texts = [t.get_text() for ax in fig.axes for t in ax.texts]

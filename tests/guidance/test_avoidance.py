@@ -62,9 +62,22 @@ def test_an_escape_into_a_keep_out_is_refused():
     own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
     other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
     east = box(20.0, -500.0, 1000.0, 500.0)  # everything to the right is a zone
-    r = resolve(own, [other], 0.0, 8.3, CFG, keep_out=east)
+    r = resolve(own, [other], 0.0, 8.3, CFG, no_go=east)
     tr = own_tracks(own, np.array([r.heading_rad]), np.array([r.airspeed_mps]), CFG)[0]
     assert r.safe and (tr[:, 0] < 20.0).all()
+
+
+def test_inside_a_keep_out_margin_the_escape_leads_out_not_in():
+    """Already 10 m inside a zone's 60 m keep-out margin (zone: x > 50): every candidate
+    starts in the margin, none may enter the zone, and the one chosen leaves the margin."""
+    from shapely.geometry import box as _box
+
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
+    zone = _box(50.0, -2000.0, 3000.0, 2000.0)
+    r = resolve(own, [other], 0.0, 8.3, CFG, keep_out=zone.buffer(60.0), no_go=zone.buffer(12.0))
+    tr = own_tracks(own, np.array([r.heading_rad]), np.array([r.airspeed_mps]), CFG)[0]
+    assert r.safe and (tr[:, 0] < 38.0).all() and tr[-1, 0] < -10.0
 
 
 def test_the_previous_evasion_is_kept_while_it_stays_safe():
