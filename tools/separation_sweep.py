@@ -2,7 +2,7 @@
 (default scenarios/no_fly.toml), each flown in JSBSim with the separation and zone monitors
 running at the guidance rate. Prints one Markdown row per mission and a total.
 
-    python tools/separation_sweep.py [SCENARIO] [--seeds 1-5] [--strategies all,oracle]
+    python tools/separation_sweep.py [SCENARIO] [--seeds N] [--strategies all,oracle]
 """
 
 from __future__ import annotations
@@ -38,7 +38,7 @@ def main(argv: list[str] | None = None) -> int:
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", default=str(ROOT / "scenarios" / "no_fly.toml"))
-    p.add_argument("--seeds", default="1-5")
+    p.add_argument("--seeds", type=int, default=3, help="seeds 1..N")
     p.add_argument("--strategies", default="all,oracle")
     p.add_argument("--workers", type=int, default=2)
     a = p.parse_args(argv)

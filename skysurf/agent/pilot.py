@@ -22,7 +22,13 @@ from shapely.ops import nearest_points
 
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
-from skysurf.agent.traffic import StackingRules, TrafficReport, crowded, must_yield
+from skysurf.agent.traffic import (
+    StackingRules,
+    TrafficReport,
+    crowded,
+    crowded_circling,
+    must_yield,
+)
 from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.cooperation.decision import Criterion
@@ -210,6 +216,7 @@ class Pilot:
         self.hwh_calls = 0  # planner calls (the cheap reach test skips most ticks)
         self._evasion: Resolution | None = None
         self.motor_paused = False
+        self._lift_taken_by: int | None = None
         if config.hwh is not None:
             h = config.hwh
             self._avoid_cfg = AvoidanceConfig(
@@ -443,7 +450,12 @@ class Pilot:
             and self.state is SoarState.GO_TO_MAPPED_LIFT
             and sit.mapped_lift_dist_m is None
         ):
-            d = (self._navigation_state(), "mapped lift faded from the map")
+            d = (
+                self._navigation_state(),
+                f"mapped lift taken by glider {self._lift_taken_by} (no room to stack)"
+                if self._lift_taken_by is not None
+                else "mapped lift faded from the map",
+            )
         if d is not None:
             self._on_leave(s, d[0])
             self._switch(s, d[0], d[1])
@@ -679,19 +691,30 @@ class Pilot:
         if not self.cfg.uses_maps:
             return None, False
         th = self.cfg.thresholds
+        self._lift_taken_by = None
         if self.state is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
             if f is None or self.lift_map.weight(f, s.t_s) <= 0.0:
                 return None, False
+            taken = self._taken(f.x_m, f.y_m, s.alt_m)
+            if taken is not None:
+                self._lift_taken_by = taken.glider_id
+                return None, False
             d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
             return d, d <= th.arrive_m
         cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
+        if self.traffic:  # a lift another glider circles in, at this height, is taken
+            cands = [c for c in cands if self._taken(c[0].x_m, c[0].y_m, s.alt_m) is None]
         if not cands:
             return None, False
         weigh = len(cands) > 1 and s.alt_m <= th.z_m  # only when the choice is acted on
         f, d, _w = cands[self._choose_lift(cands, s.t_s)] if weigh else cands[0]
         self._target_feature = f.id
         return d, d <= th.arrive_m
+
+    def _taken(self, x_m: float, y_m: float, alt_m: float) -> TrafficReport | None:
+        """The glider circling at this lift within the stacking band, if any."""
+        return crowded_circling(self.id, (x_m, y_m, alt_m), self.traffic, self.cfg.stacking)
 
     def _choose_lift(self, cands, t_s: float) -> int:
         """The local decision of Sec. 4.2 between mapped lifts: the decision matrix (distance,

@@ -69,6 +69,17 @@ def crowded(
     return None
 
 
+def crowded_circling(
+    own_id: int,
+    xyz: tuple[float, float, float],
+    traffic: Iterable[TrafficReport],
+    rules: StackingRules,
+) -> TrafficReport | None:
+    """The glider circling within ``same_thermal_m`` of ``xyz`` in the stacking band, if any
+    (a mapped lift it circles in is taken for a glider at that height)."""
+    return crowded(own_id, xyz, [r for r in traffic if r.circling], rules)
+
+
 def must_yield(
     own_id: int,
     xyz: tuple[float, float, float],

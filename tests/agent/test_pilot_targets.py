@@ -83,3 +83,17 @@ def test_the_local_decision_weighs_mapped_lifts_with_the_xi_metrics():
     only = p2.lift_map.add(900.0, 500.0, 0.6, 60.0, t - 300.0, last_entered_s=t - 300.0)
     p2._mapped_lift(_low(t))
     assert p2._target_feature == only and not hasattr(p2, "last_lift_choice")
+
+
+def test_a_mapped_lift_another_glider_circles_in_at_this_height_is_taken():
+    from skysurf.agent.traffic import TrafficReport
+
+    p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
+    t = 500.0
+    fid = p.lift_map.add(900.0, 500.0, 2.0, 60.0, t - 100.0, last_entered_s=t - 300.0)
+    assert p._mapped_lift(_low(t))[0] is not None and p._target_feature == fid
+    circling = TrafficReport(2, t, 910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, True, t - 60.0)
+    p.receive_traffic([circling])
+    assert p._mapped_lift(_low(t)) == (None, False)
+    p.receive_traffic([circling._replace(z_m=380.0)])  # 80 m above: room to stack below
+    assert p._mapped_lift(_low(t))[0] is not None
