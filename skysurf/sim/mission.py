@@ -526,9 +526,7 @@ class Mission:
             "network_connected_frac": c["connected"] / n,
             "fov_overlap_frac": c["overlap"] / n,
             "min_separation_m": c["min_sep_m"] if math.isfinite(c["min_sep_m"]) else None,
-            "separation_violations": sum(
-                1 for _ in self.recorder.events if _[2] == "separation"
-            ),
+            "separation_violations": sum(1 for _ in self.recorder.events if _[2] == "separation"),
             "no_fly_glider_s": round(c["zone_s"], 6),
             "turn_rate_violation_glider_s": c["turn_viol"],
             "lift_messages_delivered": c["messages"],
