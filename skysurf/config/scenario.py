@@ -55,6 +55,7 @@ __all__ = [
     "Strategy",
     "TargetsConfig",
     "ThermalsConfig",
+    "TuningConfig",
     "WindConfig",
     "fixed_thermals",
     "glider_starts",
@@ -427,6 +428,22 @@ class FaultSpec(_Section):
     reason: Str = "injected fault"
 
 
+TuningChannel = Literal["roll", "heading", "pitch", "altitude", "airspeed", "yaw", "all"]
+TuningMethod = Literal["dlnt", "nsga3", "remo"]
+
+
+class TuningConfig(_Section):
+    """[tuning]: periodic gain tuning during the mission ("within time horizons", Sec. 4.4),
+    off by default. Each horizon tunes in a sandbox FDM and retunes the live autopilot."""
+
+    enabled: Bool = False
+    period_s: Float = Field(600.0, gt=0.0)
+    first_s: Float | None = Field(None, ge=0.0)
+    channel: TuningChannel = "all"
+    method: TuningMethod = "dlnt"
+    budget: Int = Field(40, ge=1)
+
+
 class OutputConfig(_Section):
     """[output]: what a run writes besides telemetry."""
 
@@ -459,6 +476,7 @@ class Scenario(_Section):
     no_fly: tuple[NoFlyZone, ...] = ()
     faults: tuple[FaultSpec, ...] = ()
     bench_paths: BenchPathsConfig | None = None  # `skysurf bench-paths` settings
+    tuning: TuningConfig = TuningConfig()
 
     @field_validator("strategy")
     @classmethod

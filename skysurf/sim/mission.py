@@ -13,6 +13,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Any
 
 from shapely import contains_xy, prepare
 from shapely.geometry import Polygon
@@ -70,6 +71,7 @@ class GliderRun:
     updrafts_exploited: set[int] = field(default_factory=set)
     targets_seen: set[int] = field(default_factory=set)
     thermal_id: int = -1  # the true thermal of the current soaring episode (truth side)
+    tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
 
 
 @dataclass
@@ -245,7 +247,23 @@ class Mission:
             sweep_direction=1 if i % 2 == 0 else -1,
             turn_direction=1 if i % 2 == 0 else -1,
         )
-        return GliderRun(i, g, ap, pilot)
+        tuner = None
+        if (t := sc.tuning).enabled:
+            from skysurf.tuning.periodic import PeriodicTuner, PeriodicTuningConfig
+
+            tuner = PeriodicTuner(
+                PeriodicTuningConfig(
+                    enabled=True,
+                    period_s=t.period_s,
+                    first_s=t.first_s,
+                    channel=t.channel,
+                    method=t.method,
+                    budget=t.budget,
+                    seed=sc.seed,
+                ),
+                name=name,
+            )
+        return GliderRun(i, g, ap, pilot, tuner=tuner)
 
     def _hwh_config(self, g: Glider) -> HwHConfig:
         """HwH for this airframe: airspeeds from its polar and limits, the turn-rate limit of
@@ -328,6 +346,20 @@ class Mission:
         wall_s = time.perf_counter() - wall0
         return self._result(wall_s)
 
+    def _tune(self, gr: GliderRun, t_s: float) -> None:
+        """Periodic tuning (scenario [tuning]): at each horizon the tuner flies candidates in
+        its own sandbox FDM and, if they do better, retunes this glider's live autopilot."""
+        n = len(gr.tuner.events)
+        new = gr.tuner.maybe_tune(t_s, gr.autopilot)
+        if len(gr.tuner.events) > n:
+            ev = gr.tuner.events[-1]
+            self.recorder.event(
+                t_s,
+                gr.index + 1,
+                "gains_tuned" if new else "gains_kept",
+                reason=f"{ev.reason}: {ev.before:.3f} -> {ev.after:.3f}",
+            )
+
     def _separation(self, where, t_s: float) -> None:
         """Minimum 3-D separation at the guidance rate; each encounter closer than R_safe is
         logged once (as a 'separation' event with the closest distance so far)."""
@@ -369,6 +401,9 @@ class Mission:
 
     def _decision_tick(self, t_s: float, dt_s: float) -> None:
         self._decide_all(t_s, dt_s)
+        for gr in self.runs:
+            if gr.tuner is not None and gr.status == "ok":
+                self._tune(gr, t_s)
         self._exchange(t_s)
         if self.manager is not None:
             self.manager.tick(t_s)

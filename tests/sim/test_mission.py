@@ -376,3 +376,25 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
     tel = r.frames["telemetry"]
     assert tel[tel.glider_id == 1].t_s.max() <= 90.0
     assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
+
+
+def test_periodic_tuning_retunes_a_glider_mid_mission():
+    """[tuning] on: at the 60 s horizon the tuner flies candidates in its sandbox FDM and
+    retunes the live roll loop (started sluggish), logged as a gains_tuned event."""
+    from skysurf.config.loader import parse_scenario
+
+    data = _quick(seed=4, gliders=1).model_dump()
+    data["duration_h"] = 100.0 / 3600.0
+    data["tuning"] = {"enabled": True, "period_s": 60.0, "channel": "roll", "budget": 6}
+    m = Mission(parse_scenario(data))
+    ap = m.runs[0].autopilot
+    ap.set_gains({"ap/roll-kp": 3.0})
+    r = m.run()
+    ev = r.frames["events"]
+    tuned = ev[ev.kind.isin(["gains_tuned", "gains_kept"])]
+    assert list(tuned.t_s) == [60.0]
+    assert tuned.kind.iloc[0] == "gains_tuned"
+    assert ap.gains("roll")["ap/roll-kp"] != pytest.approx(3.0)
+    assert r.summary["gliders"][0]["status"] == "ok"
+    tel = r.frames["telemetry"]
+    assert tel.t_s.max() == pytest.approx(100.0)
