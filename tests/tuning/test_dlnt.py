@@ -50,3 +50,15 @@ def test_phases_budget_and_screening_log(twice):
     assert 0 <= info["rejected"] <= info["proposed"] - info["screened_flown"] + 8
     assert info["rejected_share"] == pytest.approx(info["rejected"] / info["proposed"])
     assert a.train_aggregate <= a.start_train_aggregate
+
+
+def test_same_seed_same_result_with_the_step_bound_constraint():
+    """The configuration the benchmark uses (step bounds checked, constrained dominance)."""
+    from tests.tuning.conftest import SHORT
+
+    def run():
+        return tune("roll", "dlnt", 10, 7, reference=SHORT, dlnt=SMALL)
+
+    a, b = run(), run()
+    pd.testing.assert_frame_equal(a.to_pandas(), b.to_pandas())
+    assert a.best_gains == b.best_gains and a.info == b.info
