@@ -98,6 +98,7 @@ class PilotConfig:
     zone_map: ZoneMap | None = None  # the same zones for HwH's queries
 
 
+VARIO_SETTLE_TAUS = 3.0  # vario time constants the lift detector waits after the motor stops
 LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
 LIFT_CRITERIA = (
     Criterion("distance_m", benefit=False),
@@ -181,6 +182,7 @@ class Pilot:
         self.centring = CentringLaw()
         self.vario = TotalEnergyVario(sample_hz=config.guidance_hz)
         self.detector = LiftDetector(config.lift_threshold_mps, config.lift_window_s)
+        self._motor_stopped_s = -math.inf  # when the motor last stopped (vario settling)
         minx, miny, maxx, maxy = region.bounds
         self.grid = Grid((minx, miny, maxx, maxy), config.grid_cell_m)
         self.lift_map = LiftMap(c_max_s=config.c_max_s)
@@ -332,12 +334,16 @@ class Pilot:
     def guidance(self, s: GliderState) -> Command:
         """Sense (vario), track the orbit, and return the autopilot command for this tick."""
         self._t_s = s.t_s
+        if s.throttle > 0.0:
+            # the motor's energy is no lift: the vario says nothing while it runs and starts
+            # afresh once it stops (its filter would otherwise carry the powered climb into
+            # the glide and report it as lift), after settling for a few time constants
+            self.vario.reset()
+            self._motor_stopped_s = s.t_s
         reading = self.vario.update(s.t_s, s.tas_mps, s.alt_m)
         e_dot, self._e_ddot = reading.e_dot_mps, reading.e_ddot_mps2
         expected_sink = self.polar.sink_mps_at(s.tas_mps, s.roll_rad)
-        if s.throttle > 0.0:
-            # the motor's energy is no lift: the vario says nothing while it runs, and the
-            # detector starts afresh once it stops
+        if s.t_s - self._motor_stopped_s < VARIO_SETTLE_TAUS * self.vario.tau_s:
             self.detector.reset()
             self._netto_mps = 0.0
         else:
@@ -592,6 +598,11 @@ class Pilot:
         full = full and in_state >= self.cfg.thresholds.weak_window_s
         orbit_done = self._orbit is not None and self._orbit.complete
         dist, at = self._mapped_lift(s)
+        gain = 0.0
+        if dist is not None:  # expected altitude gain: climb to Z_max from the arrival height
+            v = self.polar.best_glide_mps
+            arrival_m = s.alt_m - dist * self.polar.sink_mps_at(v, 0.0) / v
+            gain = self.cfg.thresholds.z_max_m - arrival_m
         xyz = (s.x_m, s.y_m, s.alt_m)
         rules = self.cfg.stacking
         circling = self.state in CIRCLING
@@ -616,6 +627,7 @@ class Pilot:
             climb_avg_mps=climb,
             climb_window_full=full,
             mapped_lift_dist_m=dist,
+            mapped_lift_gain_m=gain,
             at_mapped_lift=at,
             route_done=self.route.done,
             uses_maps=self.cfg.uses_maps,
@@ -705,9 +717,15 @@ class Pilot:
         cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
         if self.traffic:  # a lift another glider circles in, at this height, is taken
             cands = [c for c in cands if self._taken(c[0].x_m, c[0].y_m, s.alt_m) is None]
+        if cands and s.alt_m > th.z_m:  # not needed: only lift expected to be worth a climb
+            cands = [
+                c
+                for c in cands
+                if self.lift_map.expected_strength_mps(c[0], s.t_s) >= th.w_c_min_mps
+            ]
         if not cands:
             return None, False
-        weigh = len(cands) > 1 and s.alt_m <= th.z_m  # only when the choice is acted on
+        weigh = len(cands) > 1
         f, d, _w = cands[self._choose_lift(cands, s.t_s)] if weigh else cands[0]
         self._target_feature = f.id
         return d, d <= th.arrive_m

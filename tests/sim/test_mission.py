@@ -77,6 +77,11 @@ def test_no_thermals_cycles_the_motor_between_z_min_and_z(monkeypatch):
         alt = tel.loc[tel.t_s == t_off, "alt_m"].iloc[0]
         assert alt >= sc.soaring.z_m - 2.0
     assert (tel[tel.throttle > 0].netto_mps == 0.0).all()  # the motor's energy is no lift
+    # ... nor is the powered climb the vario's filter remembers after the motor stops:
+    # still air, so no lift is ever met and no evaluation orbit is flown
+    states = ev[ev.kind == "state"]
+    assert not states.reason.str.startswith("lift met").any(), states.reason.tolist()
+    assert not (tel.state == "first_turn").any()
     flying = tel[tel.t_s > on.t_s.iloc[0]]
     assert flying.alt_m.min() > sc.soaring.z_min_m - 25.0  # the floor holds
     used_wh = r.summary["gliders"][0]["battery_used_wh"]
