@@ -29,6 +29,7 @@ class Thresholds:
     weak_window_s: float = 30.0
     chase_timeout_s: float = 180.0
     arrive_m: float = 60.0
+    mapped_lift_min_gain_m: float = 150.0
 
 
 @dataclass(frozen=True)
@@ -48,6 +49,7 @@ class Situation:
     climb_avg_mps: float = 0.0  # mean vertical speed over the weak-lift window
     climb_window_full: bool = False
     mapped_lift_dist_m: float | None = None  # nearest usable mapped lift (criteria 1, 2)
+    mapped_lift_gain_m: float = 0.0  # expected altitude gain there: Z_max - arrival altitude
     at_mapped_lift: bool = False
     route_done: bool = False
     uses_maps: bool = True
@@ -154,17 +156,16 @@ def rule_chase(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
 
 
 def rule_mapped_lift(s: Situation, th: Thresholds) -> Decision:
-    """go_to_mapped_lift when lift is needed and a mapped lift meets the three criteria."""
-    usable = (
-        s.uses_maps
-        and lift_needed(s, th)
-        and s.mapped_lift_dist_m is not None
-        and s.mapped_lift_dist_m <= th.delta_map_m
+    """go_to_mapped_lift (Alg. 1): a live mapped lift within Delta_map, not entered for delta_l,
+    and either lift is needed (below Z) or it is worth the detour at any height: its expected
+    altitude gain (Z_max less the arrival altitude) is at least mapped_lift_min_gain_m."""
+    near = (
+        s.uses_maps and s.mapped_lift_dist_m is not None and s.mapped_lift_dist_m <= th.delta_map_m
     )
-    if s.state in (SoarState.FOLLOW_COVERAGE, SoarState.EXPLORE) and usable:
-        return SoarState.GO_TO_MAPPED_LIFT, (
-            f"lift needed; mapped lift {s.mapped_lift_dist_m:.0f} m away"
-        )
+    worth = lift_needed(s, th) or s.mapped_lift_gain_m >= th.mapped_lift_min_gain_m
+    if s.state in (SoarState.FOLLOW_COVERAGE, SoarState.EXPLORE) and near and worth:
+        why = "lift needed" if lift_needed(s, th) else f"{s.mapped_lift_gain_m:.0f} m to gain"
+        return SoarState.GO_TO_MAPPED_LIFT, f"{why}; mapped lift {s.mapped_lift_dist_m:.0f} m away"
     if s.state is SoarState.GO_TO_MAPPED_LIFT:
         if s.at_mapped_lift:
             return SoarState.SEARCHING_ORBIT, "mapped lift not found at its position"

@@ -367,6 +367,8 @@ class SoaringConfig(_Section):
     z_max_m: Float = 1000.0
     delta_map_m: Float = Field(1500.0, gt=0.0)
     delta_l_s: Float = Field(120.0, gt=0.0)
+    # go to a mapped lift above Z only for at least this expected altitude gain (our decision)
+    mapped_lift_min_gain_m: Float = Field(150.0, ge=0.0)
     w_c_min_mps: Float = Field(0.5, ge=0.0)
     tau_t_s: Float = Field(30.0, gt=0.0)
     delta_t_s: Float = Field(10.0, gt=0.0)

@@ -215,6 +215,7 @@ class Mission:
             delta_l_s=so.delta_l_s,
             w_c_min_mps=so.w_c_min_mps,
             reserve_frac=so.reserve_frac,
+            mapped_lift_min_gain_m=so.mapped_lift_min_gain_m,
         )
         fov = sc.aircraft.camera_fov_deg or g.metadata.camera.fov_deg
         cfg = PilotConfig(

@@ -97,3 +97,20 @@ def test_a_mapped_lift_another_glider_circles_in_at_this_height_is_taken():
     assert p._mapped_lift(_low(t)) == (None, False)
     p.receive_traffic([circling._replace(z_m=380.0)])  # 80 m above: room to stack below
     assert p._mapped_lift(_low(t))[0] is not None
+
+
+def test_above_z_only_a_lift_expected_worth_a_climb_is_a_candidate():
+    """Above Z a glider heads for a mapped lift only if its expected strength reaches w_c_min
+    (Alg. 1's V_w != 0 read as "worth a climb"); below Z (lift needed) a weak one will do. The
+    situation carries the expected altitude gain (Z_max less the arrival altitude)."""
+    p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
+    t = 500.0
+    p.lift_map.add(900.0, 500.0, 0.3, 60.0, t - 60.0, last_entered_s=t - 300.0)
+    assert p._mapped_lift(state(t)) == (None, False)  # 500 m: above Z, too weak
+    assert p._mapped_lift(_low(t))[0] == pytest.approx(400.0)  # 300 m: needed, taken
+    p.lift_map.add(500.0, 1100.0, 2.5, 60.0, t - 60.0, last_entered_s=t - 300.0)
+    sit = p._situation(state(t))
+    assert sit.mapped_lift_dist_m == pytest.approx(600.0)
+    v = POLAR.best_glide_mps
+    expected = 1000.0 - (500.0 - 600.0 * POLAR.sink_mps_at(v) / v)
+    assert sit.mapped_lift_gain_m == pytest.approx(expected) and 500.0 < expected < 560.0

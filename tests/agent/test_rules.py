@@ -96,7 +96,20 @@ CASES = [
     (sit(state=S.CHASE_LIFT, alt_m=350.0, time_in_state_s=181.0), S.FOLLOW_COVERAGE, "time limit"),
     (sit(alt_m=390.0, mapped_lift_dist_m=900.0), S.GO_TO_MAPPED_LIFT, "mapped lift 900 m"),
     (sit(alt_m=390.0, mapped_lift_dist_m=1600.0), None, ""),
-    (sit(alt_m=500.0, mapped_lift_dist_m=900.0), None, ""),
+    (sit(alt_m=500.0, mapped_lift_dist_m=900.0), None, ""),  # above Z, no gain given
+    # above Z a mapped lift is flown to when its expected altitude gain is worth it (Alg. 1)
+    (
+        sit(alt_m=700.0, mapped_lift_dist_m=900.0, mapped_lift_gain_m=345.0),
+        S.GO_TO_MAPPED_LIFT,
+        "345 m to gain",
+    ),
+    (sit(alt_m=900.0, mapped_lift_dist_m=900.0, mapped_lift_gain_m=145.0), None, ""),
+    (sit(alt_m=700.0, mapped_lift_dist_m=1600.0, mapped_lift_gain_m=380.0), None, ""),
+    (
+        sit(alt_m=700.0, mapped_lift_dist_m=900.0, mapped_lift_gain_m=345.0, uses_maps=False),
+        None,
+        "",
+    ),
     (sit(alt_m=390.0, mapped_lift_dist_m=900.0, uses_maps=False), None, ""),
     (
         sit(state=S.GO_TO_MAPPED_LIFT, alt_m=390.0, mapped_lift_dist_m=40.0, at_mapped_lift=True),
