@@ -1,0 +1,50 @@
+"""The oracle is the bound: on a short campaign no other strategy uses lift better.
+
+What the oracle bounds is lift use, so the test compares what lift use buys: thermal-climb
+minutes (more is better) and motor minutes (less is better) per glider, mean over seeds, for
+every strategy against the oracle flying the same gliders in the same worlds
+(scenarios/quick.toml: 2 km x 2 km at the paper's densities, 15 min, 2 gliders, 3 seeds:
+18 runs). Targets are not bounded by it: circling covers less ground.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from skysurf.experiments import (
+    CampaignSpec,
+    parse_fleet,
+    parse_seeds,
+    parse_strategies,
+    run_campaign,
+)
+from skysurf.experiments.tables import load_campaign
+
+QUICK = Path(__file__).resolve().parents[2] / "scenarios" / "quick.toml"
+
+
+@pytest.fixture(scope="module")
+def per_strategy(tmp_path_factory):
+    out = tmp_path_factory.mktemp("oracle") / "c"
+    spec = CampaignSpec(
+        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds(3), 0.25, out
+    )
+    result = run_campaign(spec, executor="process", workers=2, progress=False)
+    assert result.ok
+    runs, gliders = load_campaign(out)
+    assert set(runs[runs.reads_truth].strategy) == {"oracle"}  # flagged, and only it
+    gliders = gliders.assign(
+        climb_min=gliders.thermal_climb_s / 60.0, motor_min=gliders.engine_s / 60.0
+    )
+    return gliders.groupby("strategy")[["climb_min", "motor_min"]].mean()
+
+
+def test_the_oracle_climbs_in_lift_and_needs_the_motor_least(per_strategy):
+    oracle = per_strategy.loc["oracle"]
+    others = per_strategy.drop(index="oracle")
+    assert len(others) == 5
+    assert oracle.climb_min > 0.5  # there was lift to use: the comparison is not vacuous
+    assert (others.climb_min <= oracle.climb_min).all(), per_strategy
+    assert (others.motor_min >= oracle.motor_min).all(), per_strategy
