@@ -526,10 +526,13 @@ class Pilot:
             s.vu_mps,
             9.80665 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0),
         )
-        self.hwh_calls += 1
-        hop = self.planner.next_hop(own, (dx, dy, s.alt_m), give_way_to)
-        if hop.reason not in ("free", "arrived"):
-            self.hop = hop
+        # with no zone in sight and nobody within reach of any hop, HwH would fly the
+        # straight leg ("free"): its own gate, asked first, spares the call
+        if zones_near or self.planner.may_conflict(own, give_way_to):
+            self.hwh_calls += 1
+            hop = self.planner.next_hop(own, (dx, dy, s.alt_m), give_way_to)
+            if hop.reason not in ("free", "arrived"):
+                self.hop = hop
         self._check_separation(s, own, near, (dx, dy))
         # a powered climb side by side with a glider of lower id: pause the motor so that
         # height separates them while the evasion turns away

@@ -460,6 +460,24 @@ class HwHPlanner:
             choice.reason,
         )
 
+    def _times(self) -> NDArray[np.float64]:
+        """The prediction times over the horizon (at least one hop)."""
+        cfg = self.cfg
+        n_hop = round(cfg.hop_s / cfg.step_s)
+        n_steps = max(n_hop, math.ceil(cfg.look_ahead_s(cfg.v_cruise_mps) / cfg.step_s))
+        return np.arange(n_steps + 1) * cfg.step_s
+
+    def may_conflict(self, own: Occupant, others: Sequence[Occupant]) -> bool:
+        """Whether any of ``others``, predicted over the horizon, comes within reach of some
+        own trajectory: next_hop's own gate. When it says no and no zone is in sight,
+        next_hop flies the straight leg ("free"), so a caller may skip the call."""
+        if not others:
+            return False
+        times = self._times()
+        occ = np.stack([predict(o, times) for o in others])
+        pos = np.array([own.x_m, own.y_m, own.z_m])
+        return len(self._near(occ, pos, self.cfg.v_max_mps * times + self.cfg.separation_m)) > 0
+
     def _decide(
         self,
         pos: NDArray[np.float64],
@@ -483,9 +501,8 @@ class HwHPlanner:
         direct = int(legs[0]) == len(g.corners)
 
         # Predicted and recorded occupancy that could come within reach over the horizon.
-        t_look = cfg.look_ahead_s(cfg.v_cruise_mps)
-        n_steps = max(n_hop, math.ceil(t_look / cfg.step_s))
-        times = np.arange(n_steps + 1) * cfg.step_s
+        times = self._times()
+        n_steps = len(times) - 1
         occ = self._near(hazards(times), pos, cfg.v_max_mps * times + cfg.separation_m)
         if len(recorded):
             reach = cfg.v_max_mps * times[-1] + cfg.separation_m

@@ -136,6 +136,22 @@ def test_no_conflict_when_separated_in_altitude_or_far():
         assert not hop.conflict and hop.reason == "free"
 
 
+def test_the_gate_says_when_next_hop_could_see_a_conflict():
+    """may_conflict is next_hop's own reach test: when it is False, next_hop flies the free
+    straight leg (the pilot skips the call); head-on within reach it is True."""
+    pl = HwHPlanner(cfg(), None)
+    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    dest = (0.0, 2000.0, 300.0)
+    head_on = Occupant(0.0, 400.0, 300.0, math.pi, V)
+    far = Occupant(3000.0, 0.0, 300.0, 0.0, V)
+    leaving = Occupant(0.0, -1200.0, 300.0, math.pi, V)  # behind and flying away
+    assert not pl.may_conflict(own, [])
+    assert pl.may_conflict(own, [head_on]) and pl.may_conflict(own, [far, head_on])
+    for others in ([far], [leaving], [far, leaving]):
+        assert not pl.may_conflict(own, others)
+        assert pl.next_hop(own, dest, others) == pl.next_hop(own, dest, [])
+
+
 def test_recorded_track_on_the_route_is_a_conflict():
     pl = HwHPlanner(cfg(), None)
     own = Occupant(0.0, 0.0, 300.0, 0.0, V)
