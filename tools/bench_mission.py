@@ -9,7 +9,10 @@ stable ratio. The two sides are therefore interleaved: after every simulated min
 mission, the bare FDMs are stepped for the glider-steps the mission just took. The mission
 time is its wall time minus those bare chunks; the ratio compares the two sums.
 
-    python tools/bench_mission.py [--gliders 4] [--hours 1] [--chunk-s 60]
+    python tools/bench_mission.py [--gliders 4] [--hours 1] [--strategy NAME] [--chunk-s 60]
+
+The strategy defaults to the scenario's (non-cooperative); proposed-rho0 is the heaviest brain
+(shared maps, the manager, HwH among gliders on one area).
 """
 
 from __future__ import annotations
@@ -52,9 +55,12 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--gliders", type=int, default=4)
     ap.add_argument("--hours", type=float, default=1.0)
+    ap.add_argument("--strategy", default=None, help="strategy (default: the scenario's)")
     ap.add_argument("--chunk-s", type=float, default=60.0, help="simulated seconds per pair")
     args = ap.parse_args()
     sc = scenario_with(default_scenario(), gliders=args.gliders, duration_h=args.hours)
+    if args.strategy:
+        sc = scenario_with(sc, strategy=args.strategy)
     mission = Mission(sc, None)  # flies the polar once (not timed)
     bare = Bare(args.gliders)
     state = {"last_t": 0.0, "last_steps": 0, "inside_s": 0.0}
@@ -73,7 +79,7 @@ def main() -> None:
     # scale the bare time to the mission's exact step count (the last partial chunk)
     bare_s = bare.wall_s * steps / max(bare.steps, 1)
     print(
-        f"mission: {args.gliders} gliders, {args.hours:g} h, {steps} glider-steps, "
+        f"mission: {args.gliders} gliders, {args.hours:g} h, {sc.strategy}, {steps} glider-steps, "
         f"status {result.summary['status']}"
     )
     print(f"mission wall      : {mission_s:7.2f} s  ({steps / mission_s:8.0f} glider-steps/s)")
