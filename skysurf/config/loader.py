@@ -254,3 +254,20 @@ def resolve_aircraft_folder(scenario: Scenario, scenario_path: str | Path | None
         f" airframes ({', '.join(names) or 'none'})",
         key=key,
     )
+
+
+def resolve_gains_file(scenario: Scenario, scenario_path: str | Path | None) -> Path | None:
+    """The gains file ``aircraft.gains_file`` names (None when unset): an absolute path as
+    is, a relative one beside the scenario file (the current directory without one). Raises
+    InputError naming the scenario file and the key when it is not a file."""
+    name = scenario.aircraft.gains_file
+    if name is None:
+        return None
+    path = Path(name).expanduser()
+    if not path.is_absolute():
+        base = Path(scenario_path).resolve().parent if scenario_path is not None else Path.cwd()
+        path = base / path
+    if not path.is_file():
+        source = scenario_path if scenario_path is not None else "<scenario>"
+        raise InputError(source, f"gains file {name} not found", key="aircraft.gains_file")
+    return path

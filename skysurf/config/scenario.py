@@ -186,6 +186,9 @@ class AircraftConfig(_Section):
     folder: Str = Field(DEFAULT_AIRFRAME, min_length=1)
     battery_wh: Float | None = Field(None, gt=0.0)
     camera_fov_deg: Float | None = Field(None, gt=0.0, lt=180.0)
+    # autopilot gains (a `skysurf tune` gains.toml) every glider starts with; a relative
+    # path is looked up beside the scenario file
+    gains_file: Str | None = Field(None, min_length=1)
 
     def effective_battery_wh(self, metadata: AirframeMetadata) -> float:
         """Battery capacity: the scenario's value, else the airframe's (DESIGN precedence)."""

@@ -86,8 +86,9 @@ class Mission:
     """Builds and flies one scenario."""
 
     def __init__(self, scenario, scenario_path: Path | str | None = None):
-        from skysurf.config.loader import resolve_aircraft_folder
+        from skysurf.config.loader import resolve_aircraft_folder, resolve_gains_file
         from skysurf.config.scenario import glider_starts, thermal_spawn_config
+        from skysurf.tuning.gains_io import load_gains
 
         self.scenario = sc = scenario
         self.path = Path(scenario_path) if scenario_path else Path("scenario.toml")
@@ -116,6 +117,8 @@ class Mission:
             [z.name or f"zone-{k + 1}" for k, z in enumerate(sc.no_fly)],
         )
         self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
+        gains_path = resolve_gains_file(sc, self.path)
+        self.start_gains = load_gains(gains_path) if gains_path is not None else None
         self.polar = polar_model(self.aircraft_dir)
         self.runs = [
             self._glider(i, s) for i, s in enumerate(glider_starts(sc)[: sc.gliders.count])
@@ -206,6 +209,8 @@ class Mission:
             )
         )
         ap = Autopilot(g)
+        if self.start_gains:
+            ap.set_gains(self.start_gains)
         so = sc.soaring
         th = Thresholds(
             z_min_m=so.z_min_m,
