@@ -306,6 +306,7 @@ class CampaignData:
     runs: pd.DataFrame
     gliders: pd.DataFrame
     reserve_pct: float | None = None
+    r_safe_m: float | None = None
 
     @property
     def usable_runs(self) -> pd.DataFrame:
@@ -372,18 +373,20 @@ def _constraint_frame(folder: Path, runs: pd.DataFrame) -> pd.DataFrame:
     return out
 
 
-def _reserve_pct(folder: Path, runs: pd.DataFrame) -> float | None:
-    """The battery reserve B_d (%) of the campaign's resolved scenario (first run folder)."""
+def _limits(folder: Path, runs: pd.DataFrame) -> tuple[float | None, float | None]:
+    """The battery reserve B_d (%) and R_safe (m) of the campaign's resolved scenario (first
+    run folder), drawn as limits on their panels."""
     from skysurf.config.loader import load_scenario
 
     for run_id in runs.get("run_id", []):
         path = folder / "runs" / str(run_id) / "scenario.toml"
         if path.is_file():
             try:
-                return 100.0 * float(load_scenario(path).soaring.reserve_frac)
+                soaring = load_scenario(path).soaring
             except (InputError, OSError, ValueError):
-                return None
-    return None
+                return None, None
+            return 100.0 * float(soaring.reserve_frac), float(soaring.r_safe_m)
+    return None, None
 
 
 def load_campaign_data(campaign_dir: str | Path) -> CampaignData:
@@ -401,7 +404,7 @@ def load_campaign_data(campaign_dir: str | Path) -> CampaignData:
         raise InputError(d, f"unreadable campaign aggregate: {exc}") from None
     runs = _constraint_frame(d, runs)
     ok = runs[runs["status"] != "error"] if "status" in runs else runs
-    return CampaignData(d, meta, runs, gliders, _reserve_pct(d, ok))
+    return CampaignData(d, meta, runs, gliders, *_limits(d, ok))
 
 
 # --------------------------------------------------------------------------------------------
@@ -527,16 +530,18 @@ def _draw_panel(ax, data: CampaignData, metric: MetricSpec, strategies, fleet) -
         )
 
 
-def _reserve_line(ax, reserve_pct: float) -> None:
-    """The battery reserve B_d as a dashed line, or a note when it lies far below the data
-    (stretching the axis to it would squash the boxes into a strip)."""
+def _limit_line(ax, value: float, label: str) -> None:
+    """A limit (the battery reserve B_d, R_safe) as a dashed line, or a note when it lies far
+    below the data (stretching the axis to it would squash the boxes into a strip)."""
     lo, hi = ax.get_ylim()
-    if reserve_pct >= lo - 0.5 * (hi - lo):
-        ax.axhline(reserve_pct, color="crimson", ls="--", lw=1.0)
-        ax.set_ylim(min(lo, reserve_pct - 0.03 * (hi - lo)), hi)
+    log = ax.get_yscale() == "log"
+    near = value >= lo / 3.0 if log else value >= lo - 0.5 * (hi - lo)
+    if near and (value > 0.0 or not log):
+        ax.axhline(value, color="crimson", ls="--", lw=1.0)
+        ax.set_ylim(min(lo, value / 1.1 if log else value - 0.03 * (hi - lo)), hi)
         ax.annotate(
-            f"reserve B_d {reserve_pct:g} %",
-            (0.0, reserve_pct),
+            label,
+            (0.0, value),
             xycoords=("axes fraction", "data"),
             xytext=(4, 3),
             textcoords="offset points",
@@ -547,7 +552,7 @@ def _reserve_line(ax, reserve_pct: float) -> None:
         ax.text(
             0.01,
             0.03,
-            f"reserve B_d {reserve_pct:g} % (below this axis)",
+            f"{label} (below this axis)",
             transform=ax.transAxes,
             fontsize=8,
             color="crimson",
@@ -565,7 +570,9 @@ def box_figure(data: CampaignData, spec: CampaignFigure) -> Figure:
         ax.set_gid(f"panel-{key}")
         _draw_panel(ax, data, METRICS[key], strategies, fleet)
         if key == "battery_remaining_pct" and data.reserve_pct is not None:
-            _reserve_line(ax, data.reserve_pct)
+            _limit_line(ax, data.reserve_pct, f"reserve B_d {data.reserve_pct:g} %")
+        if key == "min_separation_m" and data.r_safe_m is not None:
+            _limit_line(ax, data.r_safe_m, f"R_safe {data.r_safe_m:g} m")
     axes[-1].set_xlabel("fleet size (gliders)")
     handles = [
         Patch(label=display_name(s), lw=1.0, **_box_style(s, strategies)) for s in strategies

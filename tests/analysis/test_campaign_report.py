@@ -325,6 +325,19 @@ def test_the_battery_panel_draws_the_reserve(data):
     assert ax.get_ylim()[0] < reserve
 
 
+def test_the_separation_panel_draws_r_safe(data):
+    spec = next(s for s in cr.CAMPAIGN_FIGURES if s.stem == "box_constraints")
+    fig = cr.box_figure(data, spec)
+    (ax,) = [a for a in fig.axes if a.get_gid() == "panel-min_separation_m"]
+    r_safe = load_scenario(QUICK).soaring.r_safe_m
+    assert data.r_safe_m == pytest.approx(r_safe)
+    lines = [ln for ln in ax.get_lines() if not ln.get_gid()]
+    texts = [t.get_text() for t in ax.texts]
+    drawn = any(np.allclose(ln.get_ydata(), r_safe) for ln in lines)
+    assert drawn or any("R_safe" in t and "below" in t for t in texts)
+    assert any(f"R_safe {r_safe:g} m" in t for t in texts)
+
+
 # --------------------------------------------------------------------------------------------
 # where the constraints come from; folders that are not campaigns
 # --------------------------------------------------------------------------------------------
