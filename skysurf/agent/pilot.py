@@ -107,6 +107,20 @@ LIFT_CRITERIA = (
 )
 
 
+def motor_pause(own_xyz, near, lower, band_m: float, radius_m: float = 150.0) -> bool:
+    """Whether a powered climb that is evading should pause its motor: a glider within
+    ``radius_m`` is of lower id and within ``band_m`` in height either way, or (any id) within
+    ``band_m`` above, so that climbing on would close the height that separates them."""
+    x, y, z = own_xyz
+    for o in near:
+        if math.hypot(o.x_m - x, o.y_m - y) >= radius_m:
+            continue
+        dz = o.z_m - z
+        if (abs(dz) < band_m and o in lower) or 0.0 <= dz < band_m:
+            return True
+    return False
+
+
 def _occupant_now(r: TrafficReport, t_s: float) -> Occupant:
     """A broadcast state as HwH's occupant, propagated from its report time to ``t_s``."""
     occ = Occupant(
@@ -534,12 +548,8 @@ class Pilot:
             if hop.reason not in ("free", "arrived"):
                 self.hop = hop
         self._check_separation(s, own, near, (dx, dy))
-        # a powered climb side by side with a glider of lower id: pause the motor so that
-        # height separates them while the evasion turns away
-        self.motor_paused = self._evasion is not None and any(
-            math.hypot(o.x_m - s.x_m, o.y_m - s.y_m) < 150.0
-            and abs(o.z_m - s.alt_m) < self._avoid_cfg.separation_m + 10.0
-            for o in lower
+        self.motor_paused = self._evasion is not None and motor_pause(
+            (s.x_m, s.y_m, s.alt_m), near, lower, self._avoid_cfg.separation_m + 10.0
         )
 
     def _check_separation(self, s: GliderState, own: Occupant, others, dest_xy) -> None:

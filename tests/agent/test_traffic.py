@@ -91,3 +91,19 @@ def test_the_floor_still_wins_over_clearance():
     d = next_state(_sit(SoarState.EXPLOIT, must_yield=True, alt_m=150.0), th, SoarState.EXPLORE)
     assert d[0] is SoarState.ENGINE
     assert math.isfinite(th.z_min_m)
+
+
+def test_an_evading_powered_climb_pauses_beside_a_lower_id_or_under_anyone_just_above():
+    from skysurf.agent.pilot import motor_pause
+    from skysurf.planning.hwh import Occupant
+
+    own = (0.0, 0.0, 300.0)
+    above = Occupant(80.0, 0.0, 320.0, 0.0, 9.0)  # 20 m above, 80 m away
+    below = Occupant(80.0, 0.0, 280.0, 0.0, 9.0)
+    far_above = Occupant(400.0, 0.0, 320.0, 0.0, 9.0)
+    high_above = Occupant(80.0, 0.0, 360.0, 0.0, 9.0)  # 60 m above: beyond the band
+    assert motor_pause(own, [above], [], 40.0)  # any id: climbing into it
+    assert not motor_pause(own, [below], [], 40.0)  # a higher id below: climb away from it
+    assert motor_pause(own, [below], [below], 40.0)  # a lower id below: pause for it
+    assert not motor_pause(own, [far_above, high_above], [far_above, high_above], 40.0)
+    assert not motor_pause(own, [], [], 40.0)
