@@ -2,7 +2,10 @@
 (default scenarios/no_fly.toml), each flown in JSBSim with the separation and zone monitors
 running at the guidance rate. Prints one Markdown row per mission and a total.
 
-    python tools/separation_sweep.py [SCENARIO] [--seeds N] [--strategies all,oracle]
+    python tools/separation_sweep.py [SCENARIO] [--seeds N] [--first-seed K]
+                                     [--strategies all,oracle]
+
+Seeds K..K+N-1 (default 1..N): seeds beyond those a fix was found on test it fresh.
 """
 
 from __future__ import annotations
@@ -38,14 +41,15 @@ def main(argv: list[str] | None = None) -> int:
 
     p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     p.add_argument("scenario", nargs="?", default=str(ROOT / "scenarios" / "no_fly.toml"))
-    p.add_argument("--seeds", type=int, default=3, help="seeds 1..N")
+    p.add_argument("--seeds", type=int, default=3, help="how many seeds")
+    p.add_argument("--first-seed", type=int, default=1, help="the first seed")
     p.add_argument("--strategies", default="all,oracle")
     p.add_argument("--workers", type=int, default=2)
     a = p.parse_args(argv)
     jobs = [
         (a.scenario, st, seed)
         for st in parse_strategies(a.strategies)
-        for seed in parse_seeds(a.seeds)
+        for seed in (a.first_seed - 1 + k for k in parse_seeds(a.seeds))
     ]
     print("| strategy | seed | min 3-D separation (m) | encounters < R_safe | s in a zone |")
     print("|---|---|---|---|---|")
