@@ -652,11 +652,16 @@ class Pilot:
     def _zone_near(self, s: GliderState) -> bool:
         """True if a circle here (about two circling radii across) would reach a no-fly zone's
         margin: do not start one, and leave one that drifted there."""
+        return self._circle_reaches_zone(s.x_m, s.y_m, self._core_radius_m)
+
+    def _circle_reaches_zone(self, x_m: float, y_m: float, core_radius_m: float) -> bool:
+        """Whether a circle centred here on a core of this radius would reach a zone's margin
+        (so a lift there is not worth heading for: it could not be circled)."""
         if self._zones is None:
             return False
         v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
-        reach = 2.0 * circling_radius_m(self._core_radius_m, v, self.centring.bank_max_rad)
-        return bool(self._zones.distance(_point(s.x_m, s.y_m)) < reach + self.cfg.zone_margin_m)
+        reach = 2.0 * circling_radius_m(core_radius_m, v, self.centring.bank_max_rad)
+        return bool(self._zones.distance(_point(x_m, y_m)) < reach + self.cfg.zone_margin_m)
 
     # ---- traffic (every strategy: collision avoidance is safety, not cooperation) -----
     def broadcast(self, s: GliderState) -> TrafficReport:
@@ -697,6 +702,8 @@ class Pilot:
                 continue
             if remaining < d / v + 120.0:
                 continue
+            if self._circle_reaches_zone(x, y, radius):
+                continue
             if strength > best_w:
                 best, best_d, best_w = (x, y, radius, strength), d, strength
         if best is None:
@@ -728,6 +735,10 @@ class Pilot:
             d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
             return d, d <= th.arrive_m
         cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
+        if self._zones is not None:  # a lift that cannot be circled clear of the zones
+            cands = [
+                c for c in cands if not self._circle_reaches_zone(c[0].x_m, c[0].y_m, c[0].radius_m)
+            ]
         if self.traffic:  # a lift another glider circles in, at this height, is taken
             cands = [c for c in cands if self._taken(c[0].x_m, c[0].y_m, s.alt_m) is None]
         if cands and s.alt_m > th.z_m:  # not needed: only lift expected to be worth a climb

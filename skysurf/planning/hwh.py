@@ -382,8 +382,23 @@ class HwHPlanner:
         self.zones = zones if zones is not None and len(zones) > 0 else None
         self._subsets: dict[tuple[int, ...], ZoneMap] = {}
         self._graphs: dict[tuple[tuple[int, ...], float, float], _Graph] = {}
+        self._keep_out = None  # zones inflated by the margin (and a metre), built on demand
 
     # -------------------------------------------------------------- perception
+
+    def clear_destination(self, x_m: float, y_m: float) -> tuple[float, float]:
+        """The destination itself when it lies clear of every zone's margin, else the nearest
+        point that does: no hop ever heads into a zone for a goal inside it."""
+        if self.zones is None:
+            return x_m, y_m
+        if self._keep_out is None:
+            self._keep_out = self.zones.buffer(self.cfg.margin_m + 1.0)
+            shapely.prepare(self._keep_out)
+        if not shapely.intersects_xy(self._keep_out, x_m, y_m):
+            return x_m, y_m
+        edge = shapely.shortest_line(self._keep_out.boundary, shapely.Point(x_m, y_m))
+        x, y = shapely.get_coordinates(edge)[0]
+        return float(x), float(y)
 
     def visible_zones(self, x_m: float, y_m: float) -> tuple[int, ...]:
         """Indices of the zones within the visibility range (perceived whole)."""
@@ -432,6 +447,7 @@ class HwHPlanner:
     ) -> Hop:
         """One step of Alg. 3 from ``own`` towards ``destination_xyz``."""
         dest = np.asarray(destination_xyz, dtype=float).reshape(3)
+        dest[:2] = self.clear_destination(float(dest[0]), float(dest[1]))
         others = list(others)
 
         def hazards(times: NDArray[np.float64]) -> NDArray[np.float64]:

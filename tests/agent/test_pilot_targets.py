@@ -114,3 +114,23 @@ def test_above_z_only_a_lift_expected_worth_a_climb_is_a_candidate():
     v = POLAR.best_glide_mps
     expected = 1000.0 - (500.0 - 600.0 * POLAR.sink_mps_at(v) / v)
     assert sit.mapped_lift_gain_m == pytest.approx(expected) and 500.0 < expected < 560.0
+
+
+def test_no_lift_is_headed_for_that_could_not_be_circled_clear_of_a_zone():
+    """A thermal over (or beside) a no-fly zone is no candidate: neither for the oracle, told
+    of it by the sim, nor as a mapped lift; a clear one farther away is taken instead."""
+    zone = box(800.0, 400.0, 1000.0, 600.0)
+    region = box(0, 0, 3000, 3000)
+    t = 500.0
+    oracle = Pilot(
+        1, PilotConfig(oracle=True, no_fly=(zone,)), POLAR, region, np.random.default_rng(0)
+    )
+    oracle.set_truth(((900.0, 500.0, 80.0, 3.5, 500.0), (500.0, 1300.0, 80.0, 2.0, 500.0)))
+    d, _ = oracle._mapped_lift(_low(t))
+    f = oracle.lift_map.get(oracle._target_feature)
+    assert (f.x_m, f.y_m) == (500.0, 1300.0) and d == pytest.approx(800.0)
+    p = Pilot(1, PilotConfig(no_fly=(zone,)), POLAR, region, np.random.default_rng(0))
+    p.lift_map.add(790.0, 500.0, 2.5, 60.0, t - 60.0, last_entered_s=t - 300.0)  # at the edge
+    assert p._mapped_lift(_low(t)) == (None, False)
+    clear = p.lift_map.add(500.0, 1300.0, 1.0, 60.0, t - 60.0, last_entered_s=t - 300.0)
+    assert p._mapped_lift(_low(t))[0] == pytest.approx(800.0) and p._target_feature == clear

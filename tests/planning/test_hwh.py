@@ -238,6 +238,20 @@ def test_paths_never_enter_a_zone_or_its_margin():
             assert steps.max() <= V * c.step_s + 1e-9
 
 
+def test_a_destination_inside_a_zone_is_replaced_by_the_nearest_clear_point():
+    """A goal inside a zone (a thermal someone reported over it) must not pull the glider
+    in: HwH heads for the nearest point clear of the margin instead."""
+    zones = NoFlyZones([square(0.0, 400.0, 100.0)])
+    pl = HwHPlanner(cfg(), zones)
+    assert pl.clear_destination(300.0, 0.0) == (300.0, 0.0)  # clear: kept
+    x, y = pl.clear_destination(0.0, 330.0)  # inside: the nearest clear point, south of it
+    assert 30.0 <= zones.distance(x, y) < 32.0 and y < 300.0 - 29.0
+    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    hop = pl.next_hop(own, (0.0, 330.0, 300.0), [])
+    assert zones.distance(*hop.target_xyz[:2]) >= 30.0
+    assert pl.next_hop(own, (x, y, 300.0), []) == hop
+
+
 def test_inside_a_margin_the_glider_escapes():
     zones = NoFlyZones([square(0.0, 0.0, 50.0)])
     pl = HwHPlanner(cfg(), zones)
