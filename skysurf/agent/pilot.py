@@ -34,7 +34,7 @@ from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.cooperation.decision import Criterion
 from skysurf.fdm.glider import GliderState
 from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
-from skysurf.guidance.centring import CentringLaw, circling_radius_m
+from skysurf.guidance.centring import CentringLaw, circling_radius_m, turn_radius_m
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import Route, bearing_rad, distance_m
 from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
@@ -84,7 +84,9 @@ class PilotConfig:
     q_u_m: float = 1000.0
     grid_cell_m: float = 200.0
     thermal_radius_guess_m: float = 75.0
-    searching_radius_m: float = 150.0
+    # a searching orbit circles the mapped centre at this fraction of the lift's radius (inside
+    # the core, where the updraft is; never tighter than a turn at the circling bank)
+    searching_radius_frac: float = 0.5
     roi_margin_m: float = 0.0
     roi_safe_margin_m: float = 200.0
     waypoint_inset_m: float = 60.0  # waypoints lie this far inside the RoI (turns stay in)
@@ -154,6 +156,7 @@ class _Orbit:
     start_alt_m: float
     last_heading_rad: float
     centre_xy: tuple[float, float]
+    radius_m: float = 0.0  # a searching orbit's radius
     turned_rad: float = 0.0
     samples: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, netto
 
@@ -408,7 +411,7 @@ class Pilot:
                 FlightMode.GLIDE, LateralMode.BANK, Setpoints(airspeed_mps=v, bank_rad=bank)
             )
         if st is SoarState.SEARCHING_ORBIT and self._orbit is not None:
-            heading = self._orbit_heading(pos, self._orbit.centre_xy, self.cfg.searching_radius_m)
+            heading = self._orbit_heading(pos, self._orbit.centre_xy, self._orbit.radius_m)
             v = self.polar.speed_to_fly_mps(0.0)
             if hop:
                 heading, v = hop.heading_rad, hop.airspeed_mps
@@ -488,7 +491,7 @@ class Pilot:
         if st is SoarState.MISSION_ENDED:
             return self._centroid
         if st is SoarState.SEARCHING_ORBIT and self._orbit is not None:
-            h = self._orbit_heading((s.x_m, s.y_m), self._orbit.centre_xy, 150.0)
+            h = self._orbit_heading((s.x_m, s.y_m), self._orbit.centre_xy, self._orbit.radius_m)
             return (s.x_m + 100.0 * math.sin(h), s.y_m + 100.0 * math.cos(h))
         if st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
@@ -853,13 +856,19 @@ class Pilot:
         self._alt_history.clear()
         self._alt_history.append(s.alt_m)
         if to in CIRCLING:
-            centre = (s.x_m, s.y_m)
+            centre, radius = (s.x_m, s.y_m), self.cfg.thermal_radius_guess_m
             if to is SoarState.SEARCHING_ORBIT and self._target_feature is not None:
                 f = self.lift_map.get(self._target_feature)
-                centre = (f.x_m, f.y_m) if f is not None else centre
+                if f is not None:
+                    centre, radius = (f.x_m, f.y_m), f.radius_m
             keep = frm is SoarState.FIRST_TURN and to in SOARING
             if not keep or self._orbit is None:
-                self._orbit = _Orbit(s.t_s, s.alt_m, s.heading_rad, centre)
+                v = self.polar.best_glide_mps
+                orbit_m = max(
+                    self.cfg.searching_radius_frac * radius,
+                    turn_radius_m(v, self.cfg.circle_bank_rad),
+                )
+                self._orbit = _Orbit(s.t_s, s.alt_m, s.heading_rad, centre, orbit_m)
         else:
             self._orbit = None
         self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))

@@ -134,3 +134,25 @@ def test_no_lift_is_headed_for_that_could_not_be_circled_clear_of_a_zone():
     assert p._mapped_lift(_low(t)) == (None, False)
     clear = p.lift_map.add(500.0, 1300.0, 1.0, 60.0, t - 60.0, last_entered_s=t - 300.0)
     assert p._mapped_lift(_low(t))[0] == pytest.approx(800.0) and p._target_feature == clear
+
+
+def test_a_searching_orbit_circles_inside_the_mapped_lift():
+    """Arrived at a mapped lift without meeting it, the glider orbits the mapped centre at
+    half the lift's radius (inside its core: w > 0 only within r_w), never tighter than a
+    turn at the circling bank."""
+    from skysurf.agent.states import SoarState
+    from skysurf.guidance.centring import turn_radius_m
+
+    p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
+    t = 500.0
+    fid = p.lift_map.add(900.0, 500.0, 2.0, 80.0, t - 60.0, last_entered_s=t - 300.0)
+    p._mapped_lift(_low(t))
+    assert p._target_feature == fid
+    p._switch(_low(t), SoarState.SEARCHING_ORBIT, "test")
+    assert p._orbit.centre_xy == (900.0, 500.0) and p._orbit.radius_m == pytest.approx(40.0)
+    small = p.lift_map.add(2000.0, 2000.0, 2.0, 10.0, t - 60.0, last_entered_s=t - 300.0)
+    p._target_feature = small
+    p._switch(_low(t), SoarState.FOLLOW_COVERAGE, "test")
+    p._switch(_low(t), SoarState.SEARCHING_ORBIT, "test")
+    floor = turn_radius_m(POLAR.best_glide_mps, p.cfg.circle_bank_rad)
+    assert p._orbit.radius_m == pytest.approx(floor) and floor > 5.0
