@@ -41,6 +41,7 @@ def per_fleet(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     g["motor_pct"] = 100.0 * g.engine_s / g.duration_s
     g["climb_pct_airborne"] = 100.0 * g.thermal_climb_s / g.airborne_s
     g["motor_pct_airborne"] = 100.0 * g.engine_s / g.airborne_s
+    g["at_reserve_pct"] = 100.0 * (g.status == "battery_reserve")
     cols = [
         "climb_min",
         "motor_min",
@@ -49,6 +50,7 @@ def per_fleet(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
         "motor_pct",
         "climb_pct_airborne",
         "motor_pct_airborne",
+        "at_reserve_pct",
     ]
     per_glider = g.groupby(["strategy", "n_gliders"])[cols].mean()
     targets = ok.groupby(["strategy", "n_gliders"]).targets_detected_unique.mean()
@@ -56,19 +58,25 @@ def per_fleet(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     return pd.concat([targets.rename("targets"), per_glider, seeds], axis=1)
 
 
-def _outcome(to_state: str, reason: str) -> str:
-    """What ended a go_to_mapped_lift leg, from the next transition."""
-    if to_state in ("exploit", "chase_lift"):
+def _outcome(to: list[str], why: list[str], i: int) -> str:
+    """What came of the go_to_mapped_lift leg that starts at transition i: the transitions
+    that follow it, up to the climb (a first turn or searching orbit may come between)."""
+    nxt = to[i + 1 : i + 4]
+    if not nxt:
+        return "other"
+    first, reason = nxt[0], why[i + 1]
+    if first in ("exploit", "chase_lift"):
         return "climbed"
-    if to_state == "first_turn":
-        return "lift met on the way"
-    if to_state == "searching_orbit":
-        return "not found at its position"
+    if first in ("first_turn", "searching_orbit"):
+        rest = [s for s in nxt[1:] if s != "first_turn"]
+        if rest and rest[0] in ("exploit", "chase_lift"):
+            return "climbed"
+        return "lift rejected" if first == "first_turn" else "not found at its position"
     if "faded" in reason:
         return "faded from the map"
     if "taken" in reason:
         return "taken by another glider"
-    if to_state == "engine":
+    if first == "engine":
         return "Z_min reached on the way"
     return "other"
 
@@ -84,12 +92,8 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
         for _, gs in st.groupby("glider_id"):
             to, why = gs.to_state.tolist(), gs.reason.tolist()
             for i, state in enumerate(to[:-1]):
-                if state != "go_to_mapped_lift":
-                    continue
-                out = _outcome(to[i + 1], why[i + 1])
-                if out == "lift met on the way" and i + 2 < len(to):
-                    out = "climbed" if to[i + 2] in ("exploit", "chase_lift") else "lift rejected"
-                rows.append((strategy, out))
+                if state == "go_to_mapped_lift":
+                    rows.append((strategy, _outcome(to, why, i)))
     df = pd.DataFrame(rows, columns=["strategy", "outcome"])
     if df.empty:
         return df
@@ -125,6 +129,7 @@ def report(campaign_dir: str) -> str:
     grid("Thermal climb per glider, minutes", "climb_min")
     grid("Motor per glider, minutes", "motor_min")
     grid("Hours airborne per glider", "airborne_h", 2)
+    grid("Gliders that ended at the battery reserve, %", "at_reserve_pct", 0)
     grid("Motor, % of the time airborne", "motor_pct_airborne", 2)
 
     out.append("**Against the paper** (all fleet sizes pooled; % of the 6-h mission)")
@@ -181,6 +186,13 @@ def report(campaign_dir: str) -> str:
             **{k: "yes" if v else "NO" for k, v in verdict.items()}
         )
     )
+    reserve = pooled.drop(index="oracle", errors="ignore").at_reserve_pct
+    if len(reserve) and reserve.min() >= 95.0:
+        out.append(
+            f"Caveat: {reserve.min():.0f}-{reserve.max():.0f} % of the gliders of every strategy"
+            " but the oracle ended at their battery reserve, so their motor minutes are set by"
+            " the battery (its usable energy over the climb power), not by the strategy."
+        )
     if "oracle" in strategies:
         o = pooled.loc["oracle"]
         beaten = [
