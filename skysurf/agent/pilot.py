@@ -707,6 +707,8 @@ class Pilot:
                 continue
             if self._circle_reaches_zone(x, y, radius):
                 continue
+            if self.traffic and self._taken(x, y, s.alt_m) is not None:
+                continue  # another glider circles there at this height: no room to stack
             if strength > best_w:
                 best, best_d, best_w = (x, y, radius, strength), d, strength
         if best is None:

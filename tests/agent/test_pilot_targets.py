@@ -156,3 +156,22 @@ def test_a_searching_orbit_circles_inside_the_mapped_lift():
     p._switch(_low(t), SoarState.SEARCHING_ORBIT, "test")
     floor = turn_radius_m(POLAR.best_glide_mps, p.cfg.circle_bank_rad)
     assert p._orbit.radius_m == pytest.approx(floor) and floor > 5.0
+
+
+def test_the_oracle_leaves_a_thermal_to_a_glider_circling_there_at_its_height():
+    """Told of every thermal, the oracle still keeps the stacking rule: a thermal another
+    glider circles in within the band of this height is no candidate (it churned between
+    going there and being told there was no room, 10 m from the other glider)."""
+    from skysurf.agent.traffic import TrafficReport
+
+    p = Pilot(1, PilotConfig(oracle=True), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
+    t = 500.0
+    p.set_truth(((900.0, 500.0, 80.0, 3.5, 500.0), (500.0, 1300.0, 80.0, 2.0, 500.0)))
+    p._mapped_lift(_low(t))
+    f = p.lift_map.get(p._target_feature)
+    assert (f.x_m, f.y_m) == (900.0, 500.0)  # the strongest
+    circling = TrafficReport(2, t, 910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, True, t - 60.0)
+    p.receive_traffic([circling])
+    p._mapped_lift(_low(t))
+    f = p.lift_map.get(p._target_feature)
+    assert (f.x_m, f.y_m) == (500.0, 1300.0)  # the other one
