@@ -101,6 +101,11 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
     return table.loc[[s for s in strategy_order(table.index)]]
 
 
+def _ratio(a: float, b: float, d: int) -> str:
+    """a / b, or "-" when b is zero (nothing to compare with)."""
+    return "-" if b == 0 or pd.isna(b) else f"{a / b:.{d}f}"
+
+
 def _fmt(x: float, d: int = 1) -> str:
     return "-" if pd.isna(x) else f"{x:.{d}f}"
 
@@ -176,8 +181,8 @@ def report(campaign_dir: str) -> str:
             verdict["motor"] &= bool(row.motor_min < bm)
             verdict["motor_airborne"] &= bool(row.motor_pct_airborne < ba)
             out.append(
-                f"| {p} | {n} | {row.targets / bt:.2f} | {row.climb_min / bc:.2f} |"
-                f" {row.motor_min / bm:.3f} | {row.motor_pct_airborne / ba:.3f} |"
+                f"| {p} | {n} | {_ratio(row.targets, bt, 2)} | {_ratio(row.climb_min, bc, 2)} |"
+                f" {_ratio(row.motor_min, bm, 3)} | {_ratio(row.motor_pct_airborne, ba, 3)} |"
             )
     out.append("")
     out.append(

@@ -1,0 +1,73 @@
+"""tools/campaign_vs_paper.py on a tiny campaign: every section, the verdict, the legs."""
+
+from __future__ import annotations
+
+import importlib.util
+from pathlib import Path
+
+import pytest
+
+from skysurf.experiments import CampaignSpec, parse_fleet, parse_seeds, run_campaign
+from skysurf.experiments.tables import load_campaign
+
+REPO = Path(__file__).resolve().parents[2]
+
+
+def _tool():
+    spec = importlib.util.spec_from_file_location("cvp", REPO / "tools" / "campaign_vs_paper.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+@pytest.fixture(scope="module")
+def campaign(tmp_path_factory):
+    out = tmp_path_factory.mktemp("cvp") / "c"
+    spec = CampaignSpec(
+        REPO / "scenarios" / "quick.toml",
+        parse_fleet("2"),
+        ("proposed-rho1", "non-cooperative"),
+        parse_seeds(1),
+        0.05,
+        out,
+    )
+    assert run_campaign(spec, executor="process", workers=2, progress=False).ok
+    return out
+
+
+def test_the_comparison_has_every_section_and_a_verdict(campaign):
+    cvp = _tool()
+    text = cvp.report(str(campaign))
+    for title in (
+        "Unique targets detected by the fleet",
+        "Thermal climb per glider, minutes",
+        "Motor per glider, minutes",
+        "Gliders that ended at the battery reserve",
+        "Against the paper",
+        "Acceptance comparisons",
+    ):
+        assert title in text
+    assert "| proposed-rho1 | 2 |" in text  # the ratio row of the only proposed variant
+    assert "Holds at every fleet size: more unique targets " in text
+    assert "| proposed-rho1 | 1.55 |" not in text  # computed here, not copied from a README
+    table = cvp.per_fleet(*load_campaign(campaign))
+    assert set(table.index) == {("proposed-rho1", 2), ("non-cooperative", 2)}
+    assert (table.seeds == 1).all() and (table.airborne_h > 0.0).all()
+
+
+def test_every_flight_to_a_mapped_lift_gets_one_outcome():
+    cvp = _tool()
+    to = [
+        "go_to_mapped_lift",
+        "searching_orbit",
+        "first_turn",
+        "exploit",
+        "go_to_mapped_lift",
+        "searching_orbit",
+        "follow_coverage",
+        "go_to_mapped_lift",
+        "engine",
+    ]
+    why = ["", "not found", "lift met", "w_c ok", "", "not found", "no lift", "", "Z_min"]
+    got = [cvp._outcome(to, why, i) for i, s in enumerate(to) if s == "go_to_mapped_lift"]
+    assert got == ["climbed", "not found at its position", "Z_min reached on the way"]
