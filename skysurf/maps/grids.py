@@ -15,6 +15,7 @@ Arrays are indexed ``[row, col]`` with ``row`` along y (north) and ``col`` along
 
 from __future__ import annotations
 
+import functools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass
@@ -199,6 +200,24 @@ class Grid:
         rows = slice(min(max(r0, 0), self.ny), min(max(r1, 0), self.ny))
         cols = slice(min(max(c0, 0), self.nx), min(max(c1, 0), self.nx))
         return rows, cols
+
+
+@functools.lru_cache(maxsize=256)
+def _footprint_cells(grid: Grid, x_m: float, y_m: float, radius_m: float) -> tuple:
+    """The (row, col) cells whose centre is within ``radius_m`` of the point. Cached: every
+    glider that hears a footprint records the same cells on a grid equal to its sender's,
+    so a fleet computes each footprint once, not once per receiver. A footprint covers a
+    handful of cells, so a plain loop beats numpy's per-call cost."""
+    rows, cols = grid._window(x_m, y_m, radius_m)
+    half, r2 = 0.5 * grid.cell_m, radius_m * radius_m
+    out = []
+    for r in range(rows.start, rows.stop):
+        dy = grid.y_min_m + (r * grid.cell_m + half) - y_m
+        for c in range(cols.start, cols.stop):
+            dx = grid.x_min_m + (c * grid.cell_m + half) - x_m
+            if dx * dx + dy * dy <= r2:
+                out.append((r, c))
+    return tuple(out)
 
 
 # --------------------------------------------------------------------------------------------
@@ -391,20 +410,12 @@ class MissionMap:
         many cells that was."""
         if not (math.isfinite(radius_m) and radius_m >= 0.0):
             raise ValueError(f"radius_m must be >= 0, got {radius_m!r}")
-        rows, cols = self.grid._window(x_m, y_m, radius_m)
-        # A footprint covers a handful of cells: a plain loop beats numpy's per-call cost.
-        g, seen, r2, t = self.grid, self._last_seen, radius_m * radius_m, float(t_s)
-        half = 0.5 * g.cell_m
-        n = 0
-        for r in range(rows.start, rows.stop):
-            dy = g.y_min_m + (r * g.cell_m + half) - y_m
-            for c in range(cols.start, cols.stop):
-                dx = g.x_min_m + (c * g.cell_m + half) - x_m
-                if dx * dx + dy * dy <= r2:
-                    n += 1
-                    if seen[r, c] < t:
-                        seen[r, c] = t
-        return n
+        cells = _footprint_cells(self.grid, float(x_m), float(y_m), float(radius_m))
+        seen, t = self._last_seen, float(t_s)
+        for rc in cells:
+            if seen[rc] < t:
+                seen[rc] = t
+        return len(cells)
 
     def last_seen_s(self) -> FloatArray:
         """Time each cell was last inside a footprint (``t0_s`` if never), a copy."""
