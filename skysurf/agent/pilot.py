@@ -705,10 +705,8 @@ class Pilot:
                 continue
             if remaining < d / v + 120.0:
                 continue
-            if self._circle_reaches_zone(x, y, radius):
+            if self._lift_blocked(x, y, radius, s.alt_m):
                 continue
-            if self.traffic and self._taken(x, y, s.alt_m) is not None:
-                continue  # another glider circles there at this height: no room to stack
             if strength > best_w:
                 best, best_d, best_w = (x, y, radius, strength), d, strength
         if best is None:
@@ -740,12 +738,9 @@ class Pilot:
             d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
             return d, d <= th.arrive_m
         cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
-        if self._zones is not None:  # a lift that cannot be circled clear of the zones
-            cands = [
-                c for c in cands if not self._circle_reaches_zone(c[0].x_m, c[0].y_m, c[0].radius_m)
-            ]
-        if self.traffic:  # a lift another glider circles in, at this height, is taken
-            cands = [c for c in cands if self._taken(c[0].x_m, c[0].y_m, s.alt_m) is None]
+        cands = [
+            c for c in cands if not self._lift_blocked(c[0].x_m, c[0].y_m, c[0].radius_m, s.alt_m)
+        ]
         if cands and s.alt_m > th.z_m:  # not needed: only lift expected to be worth a climb
             cands = [
                 c
@@ -758,6 +753,13 @@ class Pilot:
         f, d, _w = cands[self._choose_lift(cands, s.t_s)] if weigh else cands[0]
         self._target_feature = f.id
         return d, d <= th.arrive_m
+
+    def _lift_blocked(self, x_m: float, y_m: float, radius_m: float, alt_m: float) -> bool:
+        """A lift no glider should head for: it cannot be circled clear of the zones, or
+        another glider circles there within the stacking band of this height (no room)."""
+        if self._circle_reaches_zone(x_m, y_m, radius_m):
+            return True
+        return bool(self.traffic) and self._taken(x_m, y_m, alt_m) is not None
 
     def _taken(self, x_m: float, y_m: float, alt_m: float) -> TrafficReport | None:
         """The glider circling at this lift within the stacking band, if any."""
