@@ -3,7 +3,8 @@
 Per strategy and fleet size (mean over seeds): unique targets, thermal climb and motor time
 per glider (minutes, % of the mission and % of the time airborne), hours airborne; then the
 ratios of each proposed variant to every baseline, beside the paper's figures (paper-notes
-section 2, tab_flight_time) and the oracle bound. Prints Markdown.
+section 2, tab_flight_time) and the oracle bound; how the flights to mapped lifts ended; and,
+from the truth, how often gliders fly into usable lift at all. Prints Markdown.
 
     python tools/campaign_vs_paper.py CAMPAIGN_DIR
 """
@@ -99,6 +100,53 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
         return df
     table = df.groupby(["strategy", "outcome"]).size().unstack(fill_value=0)
     return table.loc[[s for s in strategy_order(table.index)]]
+
+
+LIFT_STATES = ("first_turn", "exploit", "chase_lift")
+
+
+def fresh_encounters(tel: pd.DataFrame, lift_mps: float, window_s: float = 30.0) -> dict:
+    """Thermal encounters from the truth in one run's 1-Hz telemetry: a glider airborne and not
+    already in a lift state enters true lift above ``lift_mps``. Counts them, those followed by
+    a lift state within ``window_s`` (detected) and those met with the motor on (vario off)."""
+    n = found = on_motor = 0
+    for _, d in tel[tel.airborne].groupby("glider_id"):
+        d = d.sort_values("t_s", kind="stable")
+        t, st = d.t_s.to_numpy(), d.state.to_numpy()
+        on = d.lift_true_mps.to_numpy() > lift_mps
+        in_lift = pd.Series(st).isin(LIFT_STATES).to_numpy()
+        for i in (on & ~pd.Series(on).shift(fill_value=False).to_numpy()).nonzero()[0]:
+            if in_lift[i]:
+                continue
+            n += 1
+            j = t.searchsorted(t[i] + window_s, side="right")
+            if in_lift[i:j].any():
+                found += 1
+            elif st[i] == "engine":
+                on_motor += 1
+    return {"encounters": n, "detected": found, "on_motor": on_motor}
+
+
+def encounters(campaign_dir: str, lift_mps: float = 0.5) -> pd.DataFrame:
+    """Per strategy over all runs: hours airborne, fresh encounters with true lift above
+    ``lift_mps`` per glider-hour, and the shares detected and met on the motor. It measures
+    how often a glider flies into usable lift at all, whatever it then does."""
+    rows = []
+    for path in sorted(Path(campaign_dir).glob("runs/*/telemetry.parquet")):
+        tel = pd.read_parquet(
+            path, columns=["t_s", "glider_id", "airborne", "lift_true_mps", "state"]
+        )
+        strategy = path.parent.name[2:].rsplit("_g", 1)[0]
+        hours = float(tel.airborne.sum()) / 3600.0  # 1-Hz rows
+        rows.append({"strategy": strategy, "hours": hours, **fresh_encounters(tel, lift_mps)})
+    df = pd.DataFrame(rows)
+    if df.empty:
+        return df
+    g = df.groupby("strategy")[["hours", "encounters", "detected", "on_motor"]].sum()
+    g["per_glider_hour"] = g.encounters / g.hours
+    g["detected_pct"] = 100.0 * g.detected / g.encounters.where(g.encounters > 0)
+    g["on_motor_pct"] = 100.0 * g.on_motor / g.encounters.where(g.encounters > 0)
+    return g.loc[[s for s in strategy_order(g.index)]]
 
 
 def _ratio(a: float, b: float, d: int) -> str:
@@ -222,6 +270,23 @@ def report(campaign_dir: str) -> str:
         for name, r in legs.iterrows():
             out.append(
                 f"| {name} | {int(r.sum())} | " + " | ".join(str(int(r[c])) for c in cols) + " |"
+            )
+    enc = encounters(campaign_dir)
+    if not enc.empty:
+        out.append("")
+        out.append(
+            "**Lift met at all** (from the truth: airborne and not already circling, the glider"
+            " enters lift above 0.5 m/s; detected = a lift state within 30 s)"
+        )
+        out.append("")
+        out.append(
+            "| strategy | glider-hours | encounters | per glider-hour | detected % | on motor % |"
+        )
+        out.append("|---|---:|---:|---:|---:|---:|")
+        for name, r in enc.iterrows():
+            out.append(
+                f"| {name} | {r.hours:.1f} | {int(r.encounters)} | {_fmt(r.per_glider_hour, 2)}"
+                f" | {_fmt(r.detected_pct, 0)} | {_fmt(r.on_motor_pct, 0)} |"
             )
     return "\n".join(out)
 

@@ -5,6 +5,7 @@ from __future__ import annotations
 import importlib.util
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from skysurf.experiments import CampaignSpec, parse_fleet, parse_seeds, run_campaign
@@ -45,6 +46,7 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Gliders that ended at the battery reserve",
         "Against the paper",
         "Acceptance comparisons",
+        "Lift met at all",
     ):
         assert title in text
     assert "| proposed-rho1 | 2 |" in text  # the ratio row of the only proposed variant
@@ -71,3 +73,35 @@ def test_every_flight_to_a_mapped_lift_gets_one_outcome():
     why = ["", "not found", "lift met", "w_c ok", "", "not found", "no lift", "", "Z_min"]
     got = [cvp._outcome(to, why, i) for i, s in enumerate(to) if s == "go_to_mapped_lift"]
     assert got == ["climbed", "not found at its position", "Z_min reached on the way"]
+
+
+def test_fresh_encounters_count_entries_into_lift_and_what_followed():
+    cvp = _tool()
+    t = [float(i) for i in range(12)]
+    lift = [0, 1, 1, 0, 0, 1, 0, 0, 1, 1, 0, 0]
+    state = [
+        "follow_coverage",
+        "follow_coverage",  # enters lift, a first turn follows: detected
+        "first_turn",
+        "exploit",
+        "follow_coverage",
+        "engine",  # enters lift on the motor, nothing follows
+        "engine",
+        "follow_coverage",
+        "exploit",  # already circling: not a fresh encounter
+        "exploit",
+        "follow_coverage",
+        "follow_coverage",
+    ]
+    tel = pd.DataFrame(
+        {
+            "t_s": t,
+            "glider_id": 1,
+            "airborne": True,
+            "lift_true_mps": [1.2 * x for x in lift],
+            "state": state,
+        }
+    )
+    got = cvp.fresh_encounters(tel, 0.5, window_s=2.0)
+    assert got == {"encounters": 2, "detected": 1, "on_motor": 1}
+    assert cvp.fresh_encounters(tel, 2.0)["encounters"] == 0
