@@ -149,6 +149,48 @@ def encounters(campaign_dir: str, lift_mps: float = 0.5) -> pd.DataFrame:
     return g.loc[[s for s in strategy_order(g.index)]]
 
 
+def neighbours_at_lift(ev: pd.DataFrame, tel: pd.DataFrame, radius_m: float) -> tuple[int, int]:
+    """At every first turn (lift met) of one run: how many of the other airborne gliders were
+    within ``radius_m`` (could use that lift if it were shared), and how many there were."""
+    turns = ev[(ev.kind == "state") & (ev.to_state == "first_turn")]
+    air = tel[tel.airborne]
+    frames = {t: d for t, d in air.groupby("t_s")}
+    near = total = 0
+    for _, e in turns.iterrows():
+        d = frames.get(float(int(e.t_s)))  # the 1-Hz telemetry frame of that second
+        if d is None:
+            continue
+        me = d[d.glider_id == e.glider_id]
+        if me.empty:
+            continue
+        others = d[d.glider_id != e.glider_id]
+        dist = ((others.x_m - me.x_m.iloc[0]) ** 2 + (others.y_m - me.y_m.iloc[0]) ** 2) ** 0.5
+        near += int((dist <= radius_m).sum())
+        total += len(others)
+    return near, total
+
+
+def lift_neighbours(campaign_dir: str, radius_m: float = 1500.0) -> pd.DataFrame:
+    """Per strategy and fleet size: the share of the other gliders within ``radius_m``
+    (Delta_map) of a glider when it meets lift: how much a shared lift can help at all."""
+    rows = []
+    for path in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
+        name = path.parent.name[2:]
+        strategy, rest = name.rsplit("_g", 1)
+        ev = pd.read_parquet(path, columns=["t_s", "glider_id", "kind", "to_state"])
+        tel = pd.read_parquet(
+            path.with_name("telemetry.parquet"),
+            columns=["t_s", "glider_id", "x_m", "y_m", "airborne"],
+        )
+        near, total = neighbours_at_lift(ev, tel, radius_m)
+        rows.append((strategy, int(rest.split("_")[0]), near, total))
+    df = pd.DataFrame(rows, columns=["strategy", "n_gliders", "near", "total"])
+    if df.empty:
+        return df
+    g = df.groupby(["strategy", "n_gliders"])[["near", "total"]].sum()
+    return (100.0 * g.near / g.total.where(g.total > 0)).unstack(0)
+
+
 def _ratio(a: float, b: float, d: int) -> str:
     """a / b, or "-" when b is zero (nothing to compare with)."""
     return "-" if b == 0 or pd.isna(b) else f"{a / b:.{d}f}"
@@ -288,6 +330,19 @@ def report(campaign_dir: str) -> str:
                 f"| {name} | {r.hours:.1f} | {int(r.encounters)} | {_fmt(r.per_glider_hour, 2)}"
                 f" | {_fmt(r.detected_pct, 0)} | {_fmt(r.on_motor_pct, 0)} |"
             )
+    near = lift_neighbours(campaign_dir)
+    if not near.empty:
+        cols = [c for c in strategy_order(near.columns) if c != "oracle"]
+        out.append("")
+        out.append(
+            "**Others within Delta_map when lift is met**, % of the other airborne gliders"
+            " within 1.5 km of a glider at its first turn (who a shared lift could serve)"
+        )
+        out.append("")
+        out.append("| gliders | " + " | ".join(cols) + " |")
+        out.append("|---:|" + "---:|" * len(cols))
+        for n, r in near.iterrows():
+            out.append(f"| {n} | " + " | ".join(_fmt(r[c], 0) for c in cols) + " |")
     return "\n".join(out)
 
 

@@ -47,6 +47,7 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Against the paper",
         "Acceptance comparisons",
         "Lift met at all",
+        "Others within Delta_map",
     ):
         assert title in text
     assert "| proposed-rho1 | 2 |" in text  # the ratio row of the only proposed variant
@@ -105,3 +106,26 @@ def test_fresh_encounters_count_entries_into_lift_and_what_followed():
     got = cvp.fresh_encounters(tel, 0.5, window_s=2.0)
     assert got == {"encounters": 2, "detected": 1, "on_motor": 1}
     assert cvp.fresh_encounters(tel, 2.0)["encounters"] == 0
+
+
+def test_neighbours_at_lift_count_the_others_within_the_radius():
+    cvp = _tool()
+    ev = pd.DataFrame(
+        {
+            "t_s": [5.0, 7.0],
+            "glider_id": [1, 2],
+            "kind": ["state", "state"],
+            "to_state": ["first_turn", "exploit"],  # only the first is a lift met
+        }
+    )
+    tel = pd.DataFrame(
+        {
+            "t_s": [5.0, 5.0, 5.0, 5.0],
+            "glider_id": [1, 2, 3, 4],
+            "x_m": [0.0, 1000.0, 2000.0, 100.0],
+            "y_m": [0.0, 0.0, 0.0, 0.0],
+            "airborne": [True, True, True, False],  # glider 4 has landed: not counted
+        }
+    )
+    assert cvp.neighbours_at_lift(ev, tel, 1500.0) == (1, 2)
+    assert cvp.neighbours_at_lift(ev, tel, 2500.0) == (2, 2)
