@@ -4,7 +4,8 @@ Per strategy and fleet size (mean over seeds): unique targets, thermal climb and
 per glider (minutes, % of the mission and % of the time airborne), hours airborne; then the
 ratios of each proposed variant to every baseline, beside the paper's figures (paper-notes
 section 2, tab_flight_time) and the oracle bound; how the flights to mapped lifts ended; and,
-from the truth, how often gliders fly into usable lift at all. Prints Markdown.
+from the truth, how often gliders fly into usable lift at all and how many others are near
+enough to use a lift one of them shares. Prints Markdown.
 
     python tools/campaign_vs_paper.py CAMPAIGN_DIR
 """
@@ -59,6 +60,12 @@ def per_fleet(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     return pd.concat([targets.rename("targets"), per_glider, seeds], axis=1)
 
 
+def _run_key(run_dir: Path) -> tuple[str, int]:
+    """(strategy, fleet size) of a campaign run folder named s-STRATEGY_gN_seedK."""
+    strategy, rest = run_dir.name[2:].rsplit("_g", 1)
+    return strategy, int(rest.split("_")[0])
+
+
 def _outcome(to: list[str], why: list[str], i: int) -> str:
     """What came of the go_to_mapped_lift leg that starts at transition i: the transitions
     that follow it, up to the climb (a first turn or searching orbit may come between)."""
@@ -88,7 +95,7 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
     rows = []
     for events in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
         ev = pd.read_parquet(events, columns=["t_s", "glider_id", "kind", "to_state", "reason"])
-        strategy = events.parent.name[2:].rsplit("_g", 1)[0]
+        strategy = _run_key(events.parent)[0]
         st = ev[ev.kind == "state"].sort_values(["glider_id", "t_s"], kind="stable")
         for _, gs in st.groupby("glider_id"):
             to, why = gs.to_state.tolist(), gs.reason.tolist()
@@ -136,7 +143,7 @@ def encounters(campaign_dir: str, lift_mps: float = 0.5) -> pd.DataFrame:
         tel = pd.read_parquet(
             path, columns=["t_s", "glider_id", "airborne", "lift_true_mps", "state"]
         )
-        strategy = path.parent.name[2:].rsplit("_g", 1)[0]
+        strategy = _run_key(path.parent)[0]
         hours = float(tel.airborne.sum()) / 3600.0  # 1-Hz rows
         rows.append({"strategy": strategy, "hours": hours, **fresh_encounters(tel, lift_mps)})
     df = pd.DataFrame(rows)
@@ -175,15 +182,13 @@ def lift_neighbours(campaign_dir: str, radius_m: float = 1500.0) -> pd.DataFrame
     (Delta_map) of a glider when it meets lift: how much a shared lift can help at all."""
     rows = []
     for path in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
-        name = path.parent.name[2:]
-        strategy, rest = name.rsplit("_g", 1)
         ev = pd.read_parquet(path, columns=["t_s", "glider_id", "kind", "to_state"])
         tel = pd.read_parquet(
             path.with_name("telemetry.parquet"),
             columns=["t_s", "glider_id", "x_m", "y_m", "airborne"],
         )
         near, total = neighbours_at_lift(ev, tel, radius_m)
-        rows.append((strategy, int(rest.split("_")[0]), near, total))
+        rows.append((*_run_key(path.parent), near, total))
     df = pd.DataFrame(rows, columns=["strategy", "n_gliders", "near", "total"])
     if df.empty:
         return df
