@@ -18,6 +18,7 @@ from pathlib import Path
 
 import pandas as pd
 
+from skysurf.agent.states import SOARING
 from skysurf.experiments.tables import load_campaign, strategy_order
 
 PROPOSED = ("proposed-rho1", "proposed-rho0")
@@ -109,7 +110,7 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
     return table.loc[[s for s in strategy_order(table.index)]]
 
 
-LIFT_STATES = ("first_turn", "exploit", "chase_lift")
+LIFT_STATES = tuple(sorted(s.value for s in SOARING))  # first turn, exploit, chase lift
 
 
 def fresh_encounters(tel: pd.DataFrame, lift_mps: float, window_s: float = 30.0) -> dict:
