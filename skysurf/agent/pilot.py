@@ -180,6 +180,7 @@ class Pilot:
         task_offset: int = 0,
         sweep_direction: int = 1,
         turn_direction: int = 1,
+        pattern: str | None = None,
     ):
         self.id = glider_id
         self.cfg = config
@@ -228,6 +229,15 @@ class Pilot:
         self._centroid = tuple(region.centroid.coords[0])
         self.pattern: str | None = None
         self._sweep_angle_offset_rad = 0.0
+        if pattern is not None:  # a first coverage pattern ("sweep-1@90"): task, turn, lanes
+            from skysurf.cooperation.manager import parse_pattern
+
+            spec = parse_pattern(pattern)
+            self._task_index = TASK_CYCLE.index(spec.task)
+            self.task = spec.task
+            self.sweep_direction = spec.direction or self.sweep_direction
+            self._sweep_angle_offset_rad = math.radians(spec.angle_offset_deg)
+            self.pattern = pattern
         self.sub_mission_done = False
         self.traffic: list[TrafficReport] = []  # the others' broadcast states, last tick
         self.planner = HwHPlanner(config.hwh, config.zone_map) if config.hwh else None

@@ -243,12 +243,24 @@ class StartSpec(_Section):
     heading_deg: Float = Field(0.0, ge=-360.0, le=360.0)
 
 
+UnmanagedPatterns = Literal["independent", "edge_sweep"]
+"""How gliders without the global manager (semi-, non-cooperative, zero-knowledge, the oracle)
+choose their first coverage pattern. ``independent``: each draws one pattern of the manager's
+level-1 repertoire (sweep or expand_sweep, either turn, lanes at 0/45/90/135 deg) from its own
+seeded stream, as gliders that "move independently of the others" would. ``edge_sweep``: all
+start on Alg. 2's sweep with lanes along the sweep edge (turns alternating): a known first leg
+for single-glider test scenarios and, with several gliders, a deliberate stress set-up whose
+tracks cross again and again (scenarios/no_fly.toml), not a baseline."""
+
+
 class GlidersConfig(_Section):
-    """[gliders]: fleet size, start altitude and optional explicit starts."""
+    """[gliders]: fleet size, start altitude, optional explicit starts, and how unmanaged
+    gliders pick their first pattern."""
 
     count: Int = Field(4, ge=1, le=6)
     start_alt_m: Float = 500.0
     start: tuple[StartSpec, ...] | None = None
+    unmanaged_patterns: UnmanagedPatterns = "independent"
 
     @model_validator(mode="after")
     def _enough_starts(self) -> GlidersConfig:

@@ -23,6 +23,7 @@ from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
 from skysurf.agent.traffic import StackingRules
 from skysurf.autopilot.autopilot import Autopilot
+from skysurf.cooperation.manager import LEVEL1_CYCLE
 from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.errors import FDMDivergedError, InputError
 from skysurf.fdm.glider import Glider, InitialState
@@ -72,6 +73,14 @@ class GliderRun:
     targets_seen: set[int] = field(default_factory=set)
     thermal_id: int = -1  # the true thermal of the current soaring episode (truth side)
     tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
+
+
+def independent_pattern(seed: int, glider_name: str) -> str:
+    """The first coverage pattern an unmanaged glider draws, alone, from its own stream
+    ("pattern/<name>") out of the manager's level-1 repertoire: its draw does not depend on the
+    fleet size or on any other glider's."""
+    rng = stream(seed, f"pattern/{glider_name}")
+    return LEVEL1_CYCLE[int(rng.integers(len(LEVEL1_CYCLE)))]
 
 
 @dataclass
@@ -252,6 +261,7 @@ class Mission:
             task_offset=0,
             sweep_direction=1 if i % 2 == 0 else -1,
             turn_direction=1 if i % 2 == 0 else -1,
+            pattern=self._first_pattern(name),
         )
         tuner = None
         if (t := sc.tuning).enabled:
@@ -270,6 +280,14 @@ class Mission:
                 name=name,
             )
         return GliderRun(i, g, ap, pilot, tuner=tuner)
+
+    def _first_pattern(self, name: str) -> str | None:
+        """An unmanaged glider's first coverage pattern, drawn from its own stream out of the
+        manager's level-1 repertoire (None: the manager assigns, or the scenario asks for the
+        edge-sweep stress set-up)."""
+        if self.strategy.manager or self.scenario.gliders.unmanaged_patterns == "edge_sweep":
+            return None
+        return independent_pattern(self.scenario.seed, name)
 
     def _hwh_config(self, g: Glider) -> HwHConfig:
         """HwH for this airframe: airspeeds from its polar and limits, the turn-rate limit of

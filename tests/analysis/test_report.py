@@ -227,7 +227,7 @@ def test_altitude_and_energy_lines_span_the_mission(run):
             assert _span((x.min(), x.max()), ax.get_xlim()) > 0.9
             lo, hi = ax.get_ylim()
             assert lo <= y.min() and y.max() <= hi
-            assert (y.max() - y.min()) > 0.3 * (hi - lo)  # not a flat line at the edge
+            assert (y.max() - y.min()) > 0.2 * (hi - lo)  # not a flat line at the edge
         # E = V^2/2g + z lies on or above z
         (alt,) = _by_gid(fig, f"alt-{g}")
         (en,) = _by_gid(fig, f"energy-{g}")

@@ -5,12 +5,19 @@ from __future__ import annotations
 import json
 import math
 
+import numpy as np
 import pandas as pd
 import pytest
 
-from skysurf.config.loader import bundled_scenarios_dir, load_scenario, scenario_with
+from skysurf.config.loader import (
+    bundled_scenarios_dir,
+    load_scenario,
+    parse_scenario,
+    scenario_with,
+)
+from skysurf.cooperation.manager import LEVEL1_CYCLE
 from skysurf.fdm.glider import Glider
-from skysurf.sim.mission import Mission
+from skysurf.sim.mission import Mission, independent_pattern
 
 SCEN = bundled_scenarios_dir()
 
@@ -403,3 +410,47 @@ def test_periodic_tuning_retunes_a_glider_mid_mission():
     assert r.summary["gliders"][0]["status"] == "ok"
     tel = r.frames["telemetry"]
     assert tel.t_s.max() == pytest.approx(100.0)
+
+
+def _unmanaged(mode: str, seed: int, gliders: int = 3, hours: float = 0.2):
+    sc = _proposed("non-cooperative", gliders=gliders, hours=hours, seed=seed)
+    data = sc.model_dump()
+    data["gliders"]["unmanaged_patterns"] = mode
+    return parse_scenario(data, "test")
+
+
+def test_unmanaged_gliders_draw_their_own_first_patterns():
+    """Without the manager each glider draws a level-1 pattern from its own stream: about one
+    pair in ten shares a pattern (independent draws), the whole repertoire is used, and a
+    glider's draw does not depend on the fleet it flies in."""
+    names = [f"glider-{k}" for k in range(1, 7)]
+    draws = [[independent_pattern(seed, n) for n in names] for seed in range(1, 201)]
+    same = [a == b for d in draws for i, a in enumerate(d) for b in d[i + 1 :]]
+    assert 0.05 < sum(same) / len(same) < 0.16
+    assert {p for d in draws for p in d} == set(LEVEL1_CYCLE)
+    m = Mission(_unmanaged("independent", seed=3))
+    assert [gr.pilot.pattern for gr in m.runs] == [independent_pattern(3, n) for n in names[:3]]
+    assert [gr.pilot.pattern for gr in Mission(_unmanaged("edge_sweep", seed=3)).runs] == [None] * 3
+
+
+def test_unmanaged_gliders_do_not_fly_the_same_lanes_in_step():
+    """Closed loop, non-cooperative, 3 gliders, 12 min: with their own patterns the gliders are
+    spread over the RoI about as far apart as independent random points would be (mean
+    distance 0.52 x the side of a square); the edge-sweep stress set-up bunches them."""
+
+    def mean_pair_distance_m(mode: str) -> float:
+        tel = Mission(_unmanaged(mode, seed=1)).run().frames["telemetry"]
+        xy = tel.pivot_table(index="t_s", columns="glider_id", values=["x_m", "y_m"])
+        ids = list(xy["x_m"].columns)
+        d = [
+            np.hypot(xy["x_m"][a] - xy["x_m"][b], xy["y_m"][a] - xy["y_m"][b]).mean()
+            for i, a in enumerate(ids)
+            for b in ids[i + 1 :]
+        ]
+        return float(np.mean(d))
+
+    random_points_m = 0.5214 * 2000.0  # quick.toml: a 2 km square
+    own = mean_pair_distance_m("independent")
+    same = mean_pair_distance_m("edge_sweep")
+    assert own > 0.85 * random_points_m, own
+    assert same < 0.8 * own, (same, own)
