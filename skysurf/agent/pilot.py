@@ -109,16 +109,23 @@ LIFT_CRITERIA = (
 )
 
 
-def motor_pause(own_xyz, near, lower, band_m: float, radius_m: float = 150.0) -> bool:
+def motor_pause(
+    own_xyz, near, lower, band_m: float, radius_m: float = 150.0, level_m: float = 2.0
+) -> bool:
     """Whether a powered climb that is evading should pause its motor: a glider within
-    ``radius_m`` is of lower id and within ``band_m`` in height either way, or (any id) within
-    ``band_m`` above, so that climbing on would close the height that separates them."""
+    ``radius_m`` is above it within ``band_m``, so that climbing on would close the height
+    that separates them; a glider of lower id (in ``lower``) counts as above down to
+    ``level_m`` below. Of two powered gliders in the band exactly one pauses, the lower one
+    (the upper one climbs away and opens the gap; level, the higher id gives way); had both
+    paused, neither would climb and both would sink on, dodging each other (the no_fly
+    sweep's zero-knowledge seed 12)."""
     x, y, z = own_xyz
     for o in near:
         if math.hypot(o.x_m - x, o.y_m - y) >= radius_m:
             continue
         dz = o.z_m - z
-        if (abs(dz) < band_m and o in lower) or 0.0 <= dz < band_m:
+        floor_m = -level_m if o in lower else level_m
+        if floor_m < dz < band_m:
             return True
     return False
 

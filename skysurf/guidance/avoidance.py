@@ -139,12 +139,18 @@ def own_tracks(
     return np.stack([x, y, z], axis=-1)
 
 
+def distances(tracks: NDArray[np.float64], preds: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(m, n) 3-D distance of each own track (m, n, 3) to its nearest prediction (k, n, 3)
+    at every time of the horizon."""
+    if preds.shape[0] == 0:
+        return np.full(tracks.shape[:2], np.inf)
+    d = tracks[:, None, :, :] - preds[None, :, :, :]
+    return np.sqrt((d * d).sum(-1)).min(axis=1)
+
+
 def min_distances(tracks: NDArray[np.float64], preds: NDArray[np.float64]) -> NDArray[np.float64]:
     """Minimum 3-D distance of each own track (m, n, 3) to every prediction (k, n, 3)."""
-    if preds.shape[0] == 0:
-        return np.full(tracks.shape[0], np.inf)
-    d = tracks[:, None, :, :] - preds[None, :, :, :]
-    return np.sqrt((d * d).sum(-1)).min(axis=(1, 2))
+    return distances(tracks, preds).min(axis=1)
 
 
 def resolve(
@@ -159,7 +165,8 @@ def resolve(
 ) -> Resolution:
     """The heading and airspeed to fly now: the preferred ones if they keep the separation over
     the horizon; else the previous evasion if it still does (within ``keep_bonus_rad``); else
-    the safe candidate closest to the preferred heading; else the one that stays farthest."""
+    the safe candidate closest to the preferred heading; else (already too close, or boxed in)
+    the escape that opens the gap soonest (:func:`_escape_score`)."""
     preds = predictions(others, _times(cfg))
     pref = own_tracks(own, np.array([preferred_heading_rad]), np.array([preferred_speed_mps]), cfg)
     d_pref = float(min_distances(pref, preds)[0])
@@ -172,10 +179,12 @@ def resolve(
     H, V = np.meshgrid(hs, speeds, indexing="ij")
     H, V = H.ravel(), V.ravel()
     tracks = own_tracks(own, H, V, cfg)
-    d = min_distances(tracks, preds)
+    dt = distances(tracks, preds)
+    d = dt.min(axis=1)
+    entering = np.zeros(len(H), dtype=bool)
     if no_go is not None:  # a candidate that enters a zone is no escape at all
-        inside = contains_xy(no_go, tracks[..., 0], tracks[..., 1]).any(axis=1)
-        d = np.where(inside, -1.0, d)
+        entering = contains_xy(no_go, tracks[..., 0], tracks[..., 1]).any(axis=1)
+        d = np.where(entering, -1.0, d)
     signed = (H - preferred_heading_rad + math.pi) % (2.0 * math.pi) - math.pi
     dev = np.abs(signed)
     # a small preference for turning right: two gliders avoiding each other head-on both
@@ -187,5 +196,22 @@ def resolve(
         keep = np.abs((H - previous.heading_rad + math.pi) % (2.0 * math.pi) - math.pi) < 1e-9
         cost = np.where(keep, cost - cfg.keep_bonus_rad, cost)
     ok = d >= cfg.separation_m
-    i = int(np.argmin(np.where(ok, cost, np.inf))) if ok.any() else int(np.argmax(d))
+    if ok.any():
+        i = int(np.argmin(np.where(ok, cost, np.inf)))
+    else:
+        score = _escape_score(dt, _times(cfg), cfg) + 0.5 * cost
+        i = int(np.argmin(np.where(entering, np.inf, score))) if not entering.all() else 0
     return Resolution(float(H[i]), float(V[i]), float(d[i]), bool(ok[i]))
+
+
+def _escape_score(dt: NDArray[np.float64], t: NDArray[np.float64], cfg: AvoidanceConfig):
+    """Metres of shortfall when no candidate keeps the separation (lower is better): ten times
+    the deepest shortfall after the autopilot's lag (the closest approach still to come;
+    before the lag every candidate flies the same) plus the mean shortfall over the horizon,
+    which ranks the escapes that open the gap soonest first. The closest point now is the same
+    for every candidate, so a minimum that included it would rank them all equal and leave two
+    gliders side by side inside R_safe on the same heading."""
+    short = np.maximum(cfg.separation_m - dt[:, t > cfg.lag_s], 0.0)
+    if short.shape[1] == 0:
+        short = np.maximum(cfg.separation_m - dt, 0.0)
+    return 10.0 * short.max(axis=1) + short.mean(axis=1)

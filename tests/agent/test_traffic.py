@@ -93,17 +93,35 @@ def test_the_floor_still_wins_over_clearance():
     assert math.isfinite(th.z_min_m)
 
 
-def test_an_evading_powered_climb_pauses_beside_a_lower_id_or_under_anyone_just_above():
+def test_an_evading_powered_climb_pauses_under_anyone_just_above_and_level_with_a_lower_id():
     from skysurf.agent.pilot import motor_pause
     from skysurf.planning.hwh import Occupant
 
     own = (0.0, 0.0, 300.0)
     above = Occupant(80.0, 0.0, 320.0, 0.0, 9.0)  # 20 m above, 80 m away
     below = Occupant(80.0, 0.0, 280.0, 0.0, 9.0)
+    level = Occupant(80.0, 0.0, 301.0, 0.0, 9.0)
     far_above = Occupant(400.0, 0.0, 320.0, 0.0, 9.0)
     high_above = Occupant(80.0, 0.0, 360.0, 0.0, 9.0)  # 60 m above: beyond the band
     assert motor_pause(own, [above], [], 40.0)  # any id: climbing into it
-    assert not motor_pause(own, [below], [], 40.0)  # a higher id below: climb away from it
-    assert motor_pause(own, [below], [below], 40.0)  # a lower id below: pause for it
+    assert not motor_pause(own, [below], [], 40.0)  # below: climb away from it
+    assert not motor_pause(own, [below], [below], 40.0)  # a lower id below, too
+    assert motor_pause(own, [level], [level], 40.0)  # level with a lower id: give way
+    assert not motor_pause(own, [level], [], 40.0)  # level with a higher id: it gives way
     assert not motor_pause(own, [far_above, high_above], [far_above, high_above], 40.0)
     assert not motor_pause(own, [], [], 40.0)
+
+
+@pytest.mark.parametrize("dz_m", [-45.0, -20.0, -2.0, -1.0, 0.0, 0.5, 1.9, 2.5, 20.0, 45.0])
+def test_of_two_powered_gliders_in_the_band_exactly_one_pauses(dz_m):
+    """Glider 3 at 300 m, glider 4 dz above it, 50 m apart: one and only one pauses (both
+    pausing sank both on while they dodged each other, zero-knowledge seed 12)."""
+    from skysurf.agent.pilot import motor_pause
+    from skysurf.planning.hwh import Occupant
+
+    g3 = Occupant(0.0, 0.0, 300.0, 0.0, 9.0)
+    g4 = Occupant(50.0, 0.0, 300.0 + dz_m, 0.0, 9.0)
+    p3 = motor_pause(g3[:3], [g4], [], 50.0)
+    p4 = motor_pause(g4[:3], [g3], [g3], 50.0)
+    assert p3 != p4
+    assert p3 == (dz_m > 2.0)  # the lower id pauses only under the other, not level with it

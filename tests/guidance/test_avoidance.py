@@ -87,3 +87,29 @@ def test_the_previous_evasion_is_kept_while_it_stays_safe():
     left = first._replace(heading_rad=(-first.heading_rad) % (2 * math.pi))
     again = resolve(own, [other], 0.0, 8.3, CFG, previous=left)
     assert again.heading_rad == pytest.approx(left.heading_rad)
+
+
+@pytest.mark.parametrize(
+    "other",
+    [
+        Track(17.0, 0.0, 500.0, 0.0, 8.3, -0.6),  # side by side, 17 m to the east
+        Track(0.0, 16.0, 504.0, 0.0, 8.3, -0.6),  # in trail, 16 m ahead and 4 m higher
+    ],
+    ids=["abreast", "in-trail"],
+)
+def test_inside_the_separation_the_escape_opens_the_gap_not_a_parallel_track(other):
+    """Already inside R_safe on a parallel co-altitude track (the no_fly sweep's
+    non-cooperative seed 8): every candidate shares the closest point now, so a minimum over
+    the horizon ranks them all equal. The escape must turn away and open the gap beyond the
+    separation within the horizon, not stay parallel at the preferred heading."""
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    r = resolve(own, [other], 0.0, 8.3, CFG)
+    assert not r.safe
+    heading_off = abs((r.heading_rad + math.pi) % (2 * math.pi) - math.pi)
+    assert heading_off > math.radians(30.0)
+    tr = own_tracks(own, np.array([r.heading_rad]), np.array([r.airspeed_mps]), CFG)
+    d = np.hypot(*(tr[0, -1, :2] - predictions([other], np.arange(0.0, 31.0))[0, -1, :2]))
+    assert d > CFG.separation_m
+    parallel = own_tracks(own, np.array([0.0]), np.array([8.3]), CFG)
+    d_par = np.hypot(*(parallel[0, -1, :2] - predictions([other], np.arange(0.0, 31.0))[0, -1, :2]))
+    assert d_par < CFG.r_safe_m  # the track it must not keep
