@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import signal
 import sys
 from collections.abc import Sequence
 from dataclasses import asdict
@@ -267,9 +268,16 @@ def build_parser() -> argparse.ArgumentParser:
     return p
 
 
+def _interrupt_on_sigterm(signum, frame) -> None:
+    raise KeyboardInterrupt
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     divert_native_stdout()
+    # `kill` and batch schedulers send SIGTERM: take the same path as Ctrl-C, so that a
+    # campaign stops its workers and records what finished instead of leaving them orphaned
+    signal.signal(signal.SIGTERM, _interrupt_on_sigterm)
     try:
         return int(args.func(args) or 0)
     except SkysurfError as exc:

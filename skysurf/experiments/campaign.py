@@ -351,6 +351,20 @@ def limit_threads() -> None:
 
 def _init_worker() -> None:
     limit_threads()
+    _exit_with_parent(os.getppid())
+
+
+def _exit_with_parent(parent_pid: int, poll_s: float = 1.0) -> None:
+    """A pool worker ends itself within ``poll_s`` of its campaign's death (SIGKILL, a lost
+    session): otherwise it flies its current run to the end for nobody."""
+    import threading
+
+    def watch() -> None:
+        while os.getppid() == parent_pid:
+            time.sleep(poll_s)
+        os._exit(1)
+
+    threading.Thread(target=watch, name="exit-with-parent", daemon=True).start()
 
 
 def run_one(task: RunTask) -> RunRecord:

@@ -407,3 +407,43 @@ def test_tables_when_every_run_failed(tmp_path):
     gliders.to_parquet(tmp_path / "gliders.parquet")
     write_tables(tmp_path)
     assert "No finished runs" in (tmp_path / "tables" / "flight_time.md").read_text()
+
+
+@pytest.mark.parametrize("how", ["SIGTERM", "SIGKILL"])
+def test_a_killed_campaign_stops_its_workers(tmp_path, how):
+    """SIGTERM (kill, a batch scheduler) takes the Ctrl-C path: the workers are stopped and
+    campaign.json records the campaign as interrupted. After SIGKILL (nothing runs in the
+    campaign any more) the workers end themselves. Neither leaves them flying orphaned runs."""
+    import os
+    import signal
+    import time
+
+    psutil = pytest.importorskip("psutil")  # comes with the dask extra, which CI installs
+    out = tmp_path / "killed"
+    args = ["campaign", str(QUICK), "--gliders", "2", "--strategies", "non-cooperative"]
+    args += ["--seeds", "2", "--duration-h", "6", "--workers", "2", "--out", str(out), "--quiet"]
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "skysurf", *args],
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.PIPE,
+        text=True,
+        env={**os.environ, "PYTHONWARNINGS": "ignore"},
+    )
+    parent = psutil.Process(proc.pid)
+
+    def flying() -> list:
+        kids = [c for c in parent.children(recursive=True) if "spawn_main" in " ".join(c.cmdline())]
+        return kids if len(kids) == 2 and all(c.cpu_times().user > 2.0 for c in kids) else []
+
+    deadline = time.monotonic() + 120.0
+    while time.monotonic() < deadline and not (workers := flying()):
+        time.sleep(0.2)
+    assert workers, "no worker was flying when the campaign was terminated"
+    proc.send_signal(getattr(signal, how))
+    _, err = proc.communicate(timeout=60)
+    _, alive = psutil.wait_procs(workers, timeout=10)
+    assert not alive
+    if how == "SIGTERM":
+        assert proc.returncode == 130 and "interrupted" in err
+        meta = json.loads((out / "campaign.json").read_text())
+        assert meta["status"] == "interrupted" and meta["n_finished"] == 0
