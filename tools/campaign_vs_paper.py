@@ -3,7 +3,8 @@
 Per strategy and fleet size (mean over seeds): unique targets, thermal climb and motor time
 per glider (minutes, % of the mission and % of the time airborne), hours airborne; then the
 ratios of each proposed variant to every baseline, beside the paper's figures (paper-notes
-section 2, tab_flight_time) and the oracle bound; how the flights to mapped lifts ended; and,
+section 2, tab_flight_time) and the oracle bound; each proposed-minus-baseline difference in
+climb and motor minutes with its bootstrap interval over the runs; how the flights to mapped lifts ended; and,
 from the truth, how often gliders fly into usable lift at all and how many others are near
 enough to use a lift one of them shares. Prints Markdown.
 
@@ -16,6 +17,7 @@ import argparse
 import sys
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from skysurf.agent.states import SOARING
@@ -59,6 +61,41 @@ def per_fleet(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     targets = ok.groupby(["strategy", "n_gliders"]).targets_detected_unique.mean()
     seeds = ok.groupby(["strategy", "n_gliders"]).seed.nunique().rename("seeds")
     return pd.concat([targets.rename("targets"), per_glider, seeds], axis=1)
+
+
+def difference_ci(
+    runs: pd.DataFrame,
+    gliders: pd.DataFrame,
+    a: str,
+    b: str,
+    col: str = "thermal_climb_s",
+    n_boot: int = 4000,
+    seed: int = 0,
+) -> tuple[float, float, float]:
+    """Mean over fleet sizes of (a's per-glider mean minus b's) in minutes of ``col``, and its
+    95 % bootstrap interval: runs (seeds) are resampled with replacement within each strategy
+    and fleet size (the gliders of one run share its weather, so the run is the unit)."""
+    ok = runs[runs.status != "error"]
+    g = gliders[gliders.run_id.isin(ok.run_id)]
+    per_run = g.groupby(["strategy", "n_gliders", "run_id"])[col].mean() / 60.0
+    fleets = sorted(
+        set(per_run.loc[a].index.get_level_values(0))
+        & set(per_run.loc[b].index.get_level_values(0))
+    )
+    if not fleets:
+        return float("nan"), float("nan"), float("nan")
+    rng = np.random.default_rng(seed)
+
+    def cells(s: str) -> list[np.ndarray]:
+        return [per_run.loc[(s, n)].to_numpy() for n in fleets]
+
+    ca, cb = cells(a), cells(b)
+    point = float(np.mean([x.mean() - y.mean() for x, y in zip(ca, cb, strict=True)]))
+    boots = np.zeros(n_boot)
+    for x, y in zip(ca, cb, strict=True):
+        boots += rng.choice(x, (n_boot, len(x))).mean(1) - rng.choice(y, (n_boot, len(y))).mean(1)
+    lo, hi = np.percentile(boots / len(fleets), [2.5, 97.5])
+    return point, float(lo), float(hi)
 
 
 def _run_key(run_dir: Path) -> tuple[str, int]:
@@ -287,6 +324,24 @@ def report(campaign_dir: str) -> str:
             **{k: "yes" if v else "NO" for k, v in verdict.items()}
         )
     )
+    pairs = [(p, x) for p in PROPOSED for x in BASELINES if p in strategies and x in strategies]
+    if pairs:
+        out.append("")
+        out.append(
+            "**Differences beside the seed noise**: proposed minus baseline, minutes per glider"
+            " (mean over fleet sizes), with the 95 % bootstrap interval over the runs"
+        )
+        out.append("")
+        out.append("| proposed | baseline | climb | interval | motor | interval |")
+        out.append("|---|---|---:|---|---:|---|")
+        for p, x in pairs:
+            c, clo, chi = difference_ci(runs, gliders, p, x, "thermal_climb_s")
+            m, mlo, mhi = difference_ci(runs, gliders, p, x, "engine_s")
+            out.append(
+                f"| {p} | {x} | {_fmt(c, 2)} | [{_fmt(clo, 2)}, {_fmt(chi, 2)}] | {_fmt(m, 2)}"
+                f" | [{_fmt(mlo, 2)}, {_fmt(mhi, 2)}] |"
+            )
+        out.append("")
     reserve = pooled.drop(index="oracle", errors="ignore").at_reserve_pct
     if len(reserve) and reserve.min() >= 95.0:
         out.append(

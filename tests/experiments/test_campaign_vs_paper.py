@@ -46,6 +46,7 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Gliders that ended at the battery reserve",
         "Against the paper",
         "Acceptance comparisons",
+        "Differences beside the seed noise",
         "Lift met at all",
         "Others within Delta_map",
     ):
@@ -129,3 +130,29 @@ def test_neighbours_at_lift_count_the_others_within_the_radius():
     )
     assert cvp.neighbours_at_lift(ev, tel, 1500.0) == (1, 2)
     assert cvp.neighbours_at_lift(ev, tel, 2500.0) == (2, 2)
+
+
+def _synthetic(climb_a_s, climb_b_s, seeds=3, fleets=(2, 3)):
+    """runs and gliders frames of two strategies whose gliders climb the given seconds."""
+    runs, gl = [], []
+    for s, climb in (("proposed-rho1", climb_a_s), ("non-cooperative", climb_b_s)):
+        for n in fleets:
+            for k in range(seeds):
+                rid = f"{s}_g{n}_seed{k + 1}"
+                runs.append({"run_id": rid, "status": "ok"})
+                for i in range(n):
+                    c = climb(k, i)
+                    gl.append({"run_id": rid, "strategy": s, "n_gliders": n, "thermal_climb_s": c})
+    return pd.DataFrame(runs), pd.DataFrame(gl)
+
+
+def test_the_difference_interval_separates_real_differences_from_seed_noise():
+    cvp = _tool()
+    noise = [0.0, 240.0, 120.0]  # per seed, shared by both strategies' gliders in that seed
+    runs, gl = _synthetic(lambda k, i: 600.0 + noise[k], lambda k, i: 300.0 + noise[k])
+    d, lo, hi = cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative")
+    assert d == pytest.approx(5.0) and 0.0 < lo <= d <= hi  # 5 min more: outside the noise
+    runs, gl = _synthetic(lambda k, i: 300.0 + noise[k], lambda k, i: 300.0 + noise[2 - k])
+    d, lo, hi = cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative")
+    assert d == pytest.approx(0.0) and lo < 0.0 < hi  # the same climb: the interval spans 0
+    assert cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative", seed=0) == (d, lo, hi)
