@@ -4,9 +4,9 @@ Per strategy and fleet size (mean over seeds): unique targets, thermal climb and
 per glider (minutes, % of the mission and % of the time airborne), hours airborne; then the
 ratios of each proposed variant to every baseline, beside the paper's figures (paper-notes
 section 2, tab_flight_time) and the oracle bound; each proposed-minus-baseline difference in
-climb and motor minutes with its bootstrap interval over the runs; how the flights to mapped lifts ended; and,
-from the truth, how often gliders fly into usable lift at all and how many others are near
-enough to use a lift one of them shares. Prints Markdown.
+climb and motor minutes with its bootstrap interval over the runs; how the flights to mapped
+lifts ended; and, from the truth, how often gliders fly into usable lift at all and how many
+others are near enough to use a lift one of them shares. Prints Markdown.
 
     python tools/campaign_vs_paper.py CAMPAIGN_DIR
 """

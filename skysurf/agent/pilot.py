@@ -396,7 +396,8 @@ class Pilot:
         st = self.state
         pos = (s.x_m, s.y_m)
         hop = self.hop
-        if st is SoarState.ENGINE:
+        if st is SoarState.ENGINE:  # a powered climb flies on along the route
+            self.route.advance(pos)
             target = self.route.target or self._centroid
             heading = hop.heading_rad if hop else bearing_rad(pos, target)
             v = hop.airspeed_mps if hop else self.cfg.climb_airspeed_mps

@@ -454,3 +454,18 @@ def test_unmanaged_gliders_do_not_fly_the_same_lanes_in_step():
     same = mean_pair_distance_m("edge_sweep")
     assert own > 0.85 * random_points_m, own
     assert same < 0.8 * own, (same, own)
+
+
+def test_a_powered_climb_flies_on_along_the_route_instead_of_orbiting_a_waypoint():
+    """The route advanced only while gliding: a climb begun near a waypoint circled it until Z
+    (3-4 turns per climb in no_thermals.toml, and two climbing gliders pinned at one lane end
+    on the RoI's edge in the no_fly sweep). Every climb now turns less than once."""
+    _, r = fly(load_scenario(SCEN / "no_thermals.toml"))
+    tel = r.frames["telemetry"]
+    engine = (tel.state == "engine").to_numpy()
+    heading = np.unwrap(tel.heading_rad.to_numpy())
+    edges = np.flatnonzero(np.diff(engine.astype(int))) + 1
+    climbs = [b for b in np.split(np.arange(len(tel)), edges) if engine[b[0]]]
+    assert len(climbs) >= 3
+    turns = [np.abs(np.diff(heading[b])).sum() / (2 * math.pi) for b in climbs]
+    assert max(turns) < 1.0, turns
