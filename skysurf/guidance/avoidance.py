@@ -50,6 +50,8 @@ class AvoidanceConfig:
     speeds_mps: tuple[float, ...] = (7.5, 8.3, 11.0)
     keep_bonus_rad: float = 0.3  # the previous evasion wins ties up to this much deviation
     lag_s: float = 2.0  # the autopilot keeps the current turn this long before a new heading
+    release_m: float = 15.0  # an evasion ends when the preferred heading clears by this more
+    keep_escape_m: float = 5.0  # an escape is kept while within this of the best one's score
 
     @property
     def separation_m(self) -> float:
@@ -164,15 +166,21 @@ def resolve(
     no_go=None,
 ) -> Resolution:
     """The heading and airspeed to fly now: the preferred ones if they keep the separation over
-    the horizon; else the previous evasion if it still does (within ``keep_bonus_rad``); else
-    the safe candidate closest to the preferred heading; else (already too close, or boxed in)
-    the escape that opens the gap soonest (:func:`_escape_score`)."""
+    the horizon (with ``release_m`` to spare while an evasion is under way); else the previous
+    evasion while it still does; else the safe candidate closest to the preferred heading;
+    else (already too close, or boxed in) the escape that opens the gap soonest
+    (:func:`_escape_score`), the previous one kept within ``keep_escape_m`` of the best."""
     preds = predictions(others, _times(cfg))
     pref = own_tracks(own, np.array([preferred_heading_rad]), np.array([preferred_speed_mps]), cfg)
     d_pref = float(min_distances(pref, preds)[0])
-    if d_pref >= cfg.separation_m:
+    # hysteresis: an evasion under way is given up only when the preferred heading clears the
+    # separation with room to spare, so that it is flown through instead of being dropped and
+    # taken up again second by second while the other glider evades too
+    release = cfg.separation_m + (cfg.release_m if previous is not None else 0.0)
+    if d_pref >= release:
         return Resolution(preferred_heading_rad, preferred_speed_mps, d_pref, True)
     hs = np.linspace(0.0, 2.0 * math.pi, cfg.headings, endpoint=False)
+    hs = np.append(hs, preferred_heading_rad % (2.0 * math.pi))
     if previous is not None:
         hs = np.append(hs, previous.heading_rad % (2.0 * math.pi))
     speeds = np.array(cfg.speeds_mps)
@@ -196,11 +204,20 @@ def resolve(
         keep = np.abs((H - previous.heading_rad + math.pi) % (2.0 * math.pi) - math.pi) < 1e-9
         cost = np.where(keep, cost - cfg.keep_bonus_rad, cost)
     ok = d >= cfg.separation_m
-    if ok.any():
+    if previous is not None and (ok & keep).any():  # the evasion under way, while it is safe
+        i = int(np.argmin(np.where(ok & keep, cost, np.inf)))
+    elif ok.any():
         i = int(np.argmin(np.where(ok, cost, np.inf)))
+    elif entering.all():
+        i = 0
     else:
-        score = _escape_score(dt, _times(cfg), cfg) + 0.5 * cost
-        i = int(np.argmin(np.where(entering, np.inf, score))) if not entering.all() else 0
+        score = np.where(entering, np.inf, _escape_score(dt, _times(cfg), cfg) + 0.5 * cost)
+        i = int(np.argmin(score))
+        if previous is not None:  # keep the escape under way unless another is clearly better
+            kept = np.where(keep, score, np.inf)
+            j = int(np.argmin(kept))
+            if kept[j] <= score[i] + cfg.keep_escape_m:
+                i = j
     return Resolution(float(H[i]), float(V[i]), float(d[i]), bool(ok[i]))
 
 

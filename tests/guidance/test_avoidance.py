@@ -113,3 +113,18 @@ def test_inside_the_separation_the_escape_opens_the_gap_not_a_parallel_track(oth
     parallel = own_tracks(own, np.array([0.0]), np.array([8.3]), CFG)
     d_par = np.hypot(*(parallel[0, -1, :2] - predictions([other], np.arange(0.0, 31.0))[0, -1, :2]))
     assert d_par < CFG.r_safe_m  # the track it must not keep
+
+
+def test_an_evasion_is_given_up_only_when_the_preferred_heading_clears_with_room():
+    """Hysteresis (the no_fly sweep's semi-cooperative seed 2: two gliders head-on, each
+    dropping its evasion the moment the preferred heading looked safe and taking one up again
+    a second later, closed to 7.6 m). A parallel track 55 m off clears the separation (50 m)
+    but not by release_m (15 m): the evasion under way is kept; 70 m off, it is released."""
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    evasion = resolve(own, [], 0.0, 8.3, CFG)._replace(heading_rad=math.radians(330.0))
+    near = Track(55.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    assert resolve(own, [near], 0.0, 8.3, CFG).heading_rad == 0.0  # no evasion under way
+    kept = resolve(own, [near], 0.0, 8.3, CFG, previous=evasion)
+    assert kept.safe and kept.heading_rad == pytest.approx(evasion.heading_rad)
+    clear = Track(70.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    assert resolve(own, [clear], 0.0, 8.3, CFG, previous=evasion).heading_rad == 0.0
