@@ -19,9 +19,9 @@ Level-1 rules (:func:`assign_level1`, also used after a loss and by level 3):
 1. Areas: :func:`~skysurf.cooperation.areas.assign_areas` on the positions (ids in order).
 2. Gliders working the *same* sub-area (the same polygon: with RoI_rho = 0 every area is the
    whole RoI) and the same mode never share a pattern. By default each sub-area's gliders take,
-   in id order, the patterns of :data:`LEVEL1_CYCLE` (sweep+1, expand_sweep+1, sweep-1,
-   expand_sweep-1, sweep+1@90, ...), then exploration patterns. With RoI_rho = 1 every glider
-   has its own area and sweeps it (``"sweep+1"``).
+   in id order, the patterns of :data:`LEVEL1_CYCLE` (sweep+1, expand_sweep+1, sweep+1@90,
+   expand_sweep-1, sweep+1@45, ...: lane angles first), then exploration patterns. With
+   RoI_rho = 1 every glider has its own area and sweeps it (``"sweep+1"``).
 3. At least one glider is on surveillance (sweep / expand_sweep). If none is (only possible
    with preferred exploration tasks), the lowest-id glider is put on the first free
    surveillance pattern of its area.
@@ -48,6 +48,7 @@ from skysurf.cooperation.decision import Criterion, DecisionMatrix, choose, crit
 
 __all__ = [
     "LEVEL1_CYCLE",
+    "LEVEL1_REPERTOIRE",
     "SURVEILLANCE",
     "Assignment",
     "GliderStatus",
@@ -144,7 +145,7 @@ def _all_patterns(task: Task, limit: int = 64) -> Iterable[str]:
         yield p
 
 
-LEVEL1_CYCLE: tuple[str, ...] = (
+LEVEL1_REPERTOIRE: tuple[str, ...] = (
     "sweep+1",
     "expand_sweep+1",
     "sweep-1",
@@ -154,6 +155,25 @@ LEVEL1_CYCLE: tuple[str, ...] = (
     "sweep+1@45",
     "sweep-1@45",
     "sweep+1@135",
+    "sweep-1@135",
+)
+"""Every level-1 pattern, in the fixed order that an unmanaged glider's draw indexes (so that a
+seed keeps its draws whatever order the manager takes them in)."""
+
+LEVEL1_CYCLE: tuple[str, ...] = (
+    # distinct lanes first: sweep+1 and sweep-1 of one area are the same lanes flown from
+    # neighbouring starts (two proposed-rho0 gliders 29 % of the time within 400 m of each
+    # other, targets seen 1.63 times each with 6 gliders), so the lane angles vary before the
+    # turn does
+    "sweep+1",
+    "expand_sweep+1",
+    "sweep+1@90",
+    "expand_sweep-1",
+    "sweep+1@45",
+    "sweep+1@135",
+    "sweep-1",
+    "sweep-1@90",
+    "sweep-1@45",
     "sweep-1@135",
 )
 

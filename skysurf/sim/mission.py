@@ -23,7 +23,7 @@ from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
 from skysurf.agent.traffic import StackingRules
 from skysurf.autopilot.autopilot import Autopilot
-from skysurf.cooperation.manager import LEVEL1_CYCLE
+from skysurf.cooperation.manager import LEVEL1_REPERTOIRE
 from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.errors import FDMDivergedError, InputError
 from skysurf.fdm.glider import Glider, InitialState
@@ -80,7 +80,7 @@ def independent_pattern(seed: int, glider_name: str) -> str:
     ("pattern/<name>") out of the manager's level-1 repertoire: its draw does not depend on the
     fleet size or on any other glider's."""
     rng = stream(seed, f"pattern/{glider_name}")
-    return LEVEL1_CYCLE[int(rng.integers(len(LEVEL1_CYCLE)))]
+    return LEVEL1_REPERTOIRE[int(rng.integers(len(LEVEL1_REPERTOIRE)))]
 
 
 @dataclass

@@ -292,3 +292,18 @@ def test_assignment_is_frozen():
     a = Assignment(1, 0, Task.SWEEP, "sweep+1")
     with pytest.raises(dataclasses.FrozenInstanceError):
         a.area_index = 2  # type: ignore[misc]
+
+
+def test_gliders_sharing_an_area_sweep_distinct_lanes_first():
+    """sweep+1 and sweep-1 of one area are the same lanes from neighbouring starts (with
+    RoI_rho = 0 the old order put them on gliders 1 and 3, 29 % of the time within 400 m, and
+    the fleet saw each target 1.63 times). The first six patterns of a shared area: no two
+    sweeps on one lane angle."""
+    from skysurf.cooperation.manager import LEVEL1_CYCLE, LEVEL1_REPERTOIRE, parse_pattern
+
+    assert sorted(LEVEL1_CYCLE) == sorted(LEVEL1_REPERTOIRE)
+    first = [parse_pattern(p) for p in LEVEL1_CYCLE[:6]]
+    angles = [p.angle_offset_deg for p in first if p.task.value == "sweep"]
+    assert len(angles) == len(set(angles)) == 4
+    expands = [p.direction for p in first if p.task.value == "expand_sweep"]
+    assert sorted(expands) == [-1, 1]
