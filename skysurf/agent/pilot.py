@@ -40,11 +40,12 @@ from skysurf.guidance.waypoints import Route, bearing_rad, distance_m
 from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
 from skysurf.maps.lift import LiftMap
 from skysurf.planning.coverage import (
+    SweepRule,
     expand_sweep_waypoints,
     exploration_waypoints,
     swath_width_m,
+    sweep_edge_angle,
     sweep_waypoints,
-    sweep_widest_edge,
 )
 from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, Occupant, ZoneMap, predict
 from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
@@ -81,6 +82,7 @@ class PilotConfig:
     lift_threshold_mps: float = 0.3
     lift_window_s: float = 2.0
     camera_fov_deg: float = 60.0
+    sweep_rule: SweepRule = "min_width"  # Alg. 2's sweep edge (planning.sweep_edge_angle)
     q_u_m: float = 1000.0
     grid_cell_m: float = 200.0
     thermal_radius_guess_m: float = 75.0
@@ -278,13 +280,15 @@ class Pilot:
         if self.task is Task.SWEEP:
             angle = None
             if self._sweep_angle_offset_rad:
-                angle = (sweep_widest_edge(self.area) + self._sweep_angle_offset_rad) % math.pi
+                angle = sweep_edge_angle(self.area, self.cfg.sweep_rule)
+                angle = (angle + self._sweep_angle_offset_rad) % math.pi
             pts = sweep_waypoints(
                 self.area,
                 self.swath_m,
                 direction=self.sweep_direction,
                 start_xy=pos,
                 angle_rad=angle,
+                rule=self.cfg.sweep_rule,
             )
         elif self.task is Task.EXPAND_SWEEP:
             pts = expand_sweep_waypoints(

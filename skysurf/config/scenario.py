@@ -252,15 +252,24 @@ start on Alg. 2's sweep with lanes along the sweep edge (turns alternating): a k
 for single-glider test scenarios and, with several gliders, a deliberate stress set-up whose
 tracks cross again and again (scenarios/no_fly.toml), not a baseline."""
 
+SweepEdge = Literal["min_width", "paper"]
+"""Alg. 2's sweep edge, which the sweep lanes run parallel to (every strategy alike).
+``min_width``: the edge across which the area is narrowest, so the lanes are the fewest and
+longest (lanes along a strip, not across it). ``paper``: the paper's words read literally,
+the edge whose farthest vertex is the farthest (a strip swept with many short lanes). The two
+agree on a square RoI; they differ on sub-areas (proposed-rho1) and elongated RoIs. README,
+"Sweep lines"."""
+
 
 class GlidersConfig(_Section):
-    """[gliders]: fleet size, start altitude, optional explicit starts, and how unmanaged
-    gliders pick their first pattern."""
+    """[gliders]: fleet size, start altitude, optional explicit starts, how unmanaged gliders
+    pick their first pattern, and the sweep edge rule."""
 
     count: Int = Field(4, ge=1, le=6)
     start_alt_m: Float = 500.0
     start: tuple[StartSpec, ...] | None = None
     unmanaged_patterns: UnmanagedPatterns = "independent"
+    sweep_edge: SweepEdge = "min_width"
 
     @model_validator(mode="after")
     def _enough_starts(self) -> GlidersConfig:

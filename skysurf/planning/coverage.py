@@ -1,9 +1,10 @@
 """Waypoint generation (the paper's Alg. 2): sweep, expand_sweep and exploration.
 
-- ``sweep``: a boustrophedon (lawnmower) over the sub-area with lines parallel to the edge
-  chosen by Alg. 2 (the one whose largest perpendicular distance to the vertices is the
-  largest), spaced by the coverage width xi_W, the first line xi_W/2 inside; the route then
-  goes to the area's centre (Alg. 2 ``STACK(.., C)``).
+- ``sweep``: a boustrophedon (lawnmower) over the sub-area with lines parallel to the sweep
+  edge (Alg. 2's COMPUTE_SWEEP_ANGLE; by default the edge across which the area is narrowest,
+  or the paper's literal "largest" edge: :func:`sweep_edge_angle`), spaced by the coverage
+  width xi_W, the first line xi_W/2 inside; the route then goes to the area's centre (Alg. 2
+  ``STACK(.., C)``).
 - ``expand_sweep``: concentric expanding polygons around the centroid along the headings from
   the centroid to each vertex (Alg. 2 lines 17-25), then the centre.
 - ``exploration``: destinations drawn from the priority map with a roulette wheel, inside the
@@ -44,11 +45,14 @@ from shapely.ops import nearest_points
 from skysurf.maps.grids import roulette_select
 
 __all__ = [
+    "SWEEP_RULES",
+    "SweepRule",
     "area_centre",
     "coverage_fraction",
     "expand_sweep_waypoints",
     "exploration_waypoints",
     "swath_width_m",
+    "sweep_edge_angle",
     "sweep_segments",
     "sweep_waypoints",
     "sweep_widest_edge",
@@ -230,12 +234,22 @@ def _dedupe(points: list[XY]) -> list[XY]:
 # --------------------------------------------------------------------------------------------
 
 
-def _widest_edge(p: Polygon) -> float:
-    """Direction (full angle, interior on the left) of Alg. 2's sweep edge."""
+SweepRule = Literal["min_width", "paper"]
+SWEEP_RULES: tuple[str, ...] = ("min_width", "paper")
+
+
+def _sweep_edge(p: Polygon, rule: SweepRule = "min_width") -> float:
+    """Direction (full angle, interior on the left) of the sweep edge under ``rule``: of the
+    exterior edges, the one whose largest perpendicular distance to the vertices (the area's
+    extent across lines parallel to it) is the smallest (``"min_width"``) or the largest
+    (``"paper"``). Ties: the first edge of the counter-clockwise exterior."""
+    if rule not in SWEEP_RULES:
+        raise ValueError(f"rule must be one of {SWEEP_RULES}, got {rule!r}")
+    widest = rule == "paper"
     v = _ring_vertices(p.exterior)
     n = len(v)
     scale = float(np.ptp(v, axis=0).max())
-    best_d, best_phi = -1.0, 0.0
+    best_d, best_phi = (-1.0 if widest else math.inf), 0.0
     for i in range(n):
         a, b = v[i], v[(i + 1) % n]
         e = b - a
@@ -244,21 +258,33 @@ def _widest_edge(p: Polygon) -> float:
             continue
         normal = np.array([-e[1], e[0]]) / length
         d = float(np.max(np.abs((v - a) @ normal)))
-        if d > best_d * (1.0 + 1e-12) + 1e-12:  # ties: the first edge
+        if widest:
+            better = d > best_d * (1.0 + 1e-12) + 1e-12
+        else:
+            better = d < best_d * (1.0 - 1e-12) - 1e-12
+        if better:  # strictly: ties keep the first edge
             best_d, best_phi = d, math.atan2(e[1], e[0])
     return best_phi
 
 
-def sweep_widest_edge(polygon: BaseGeometry) -> float:
+def sweep_edge_angle(polygon: BaseGeometry, rule: SweepRule = "min_width") -> float:
     """Alg. 2, COMPUTE_SWEEP_ANGLE: the angle xi_A in [0, pi) (from the x axis,
-    counter-clockwise) of the exterior edge whose largest perpendicular distance to the
-    vertices is the largest; the sweep lines run parallel to it. Ties go to the first edge of
-    the counter-clockwise exterior.
+    counter-clockwise) of the sweep edge; the sweep lines run parallel to it.
 
-    Note: this is the paper's criterion; for a rectangle it picks a *short* edge (the lines are
-    then many and short). Pass ``angle_rad`` to :func:`sweep_waypoints` to sweep otherwise.
+    ``"min_width"`` (skysurf's default): the edge across which the area is narrowest, so the
+    lines are the fewest and the longest (for a convex area, the classic minimum-turn sweep
+    direction; for a rectangle, lanes along its long side). ``"paper"``: the paper's words
+    read literally ("the edge whose perpendicular distance from all vertices is the largest",
+    lines parallel to it): for a rectangle a *short* edge, the lines then many and short. On
+    a square the two agree (ties: the first edge). Why skysurf departs: the README,
+    "Sweep lines".
     """
-    return _widest_edge(_as_polygon(polygon)) % math.pi
+    return _sweep_edge(_as_polygon(polygon), rule) % math.pi
+
+
+def sweep_widest_edge(polygon: BaseGeometry) -> float:
+    """The paper's literal criterion, ``sweep_edge_angle(polygon, "paper")``."""
+    return sweep_edge_angle(polygon, "paper")
 
 
 class _Frame:
@@ -396,23 +422,28 @@ class _Stripes:
 
 
 def _sweep_setup(
-    polygon: BaseGeometry, swath_m: float, angle_rad: float | None
+    polygon: BaseGeometry, swath_m: float, angle_rad: float | None, rule: SweepRule
 ) -> tuple[Polygon, _Frame, Polygon, _Stripes]:
     p = _as_polygon(polygon)
     swath_m = _check_swath(swath_m)
-    phi = _widest_edge(p) if angle_rad is None else float(angle_rad)
+    phi = _sweep_edge(p, rule) if angle_rad is None else float(angle_rad)
     frame = _Frame(phi)
     local = frame.to_local(p)
     return p, frame, local, _Stripes(local, swath_m)
 
 
 def sweep_segments(
-    polygon: BaseGeometry, swath_m: float, *, angle_rad: float | None = None
+    polygon: BaseGeometry,
+    swath_m: float,
+    *,
+    angle_rad: float | None = None,
+    rule: SweepRule = "min_width",
 ) -> list[list[tuple[XY, XY]]]:
     """The sweep lines clipped to the area: one list of segments per line, lines ordered away
     from the sweep edge, segments ordered along the line direction (``angle_rad``, default the
-    direction of :func:`sweep_widest_edge` with the area on its left)."""
-    _, frame, _, stripes = _sweep_setup(polygon, swath_m, angle_rad)
+    direction of the sweep edge under ``rule`` (:func:`sweep_edge_angle`) with the area on its
+    left)."""
+    _, frame, _, stripes = _sweep_setup(polygon, swath_m, angle_rad, rule)
     return [
         [(frame.point_to_world((a, y)), frame.point_to_world((b, y))) for a, b in segs]
         for y, segs in zip(stripes.levels, stripes.segments, strict=True)
@@ -426,10 +457,12 @@ def sweep_waypoints(
     direction: int = 1,
     start_xy: XY | None = None,
     angle_rad: float | None = None,
+    rule: SweepRule = "min_width",
 ) -> list[XY]:
     """Alg. 2 ``sweep``: boustrophedon waypoints over the area, then its centre.
 
-    Lines run parallel to the sweep edge (:func:`sweep_widest_edge`, or ``angle_rad``), spaced
+    Lines run parallel to the sweep edge (:func:`sweep_edge_angle` under ``rule``, or
+    ``angle_rad``), spaced
     by ``swath_m``, the first and the last ``swath_m / 2`` inside the area's extent (the last
     spacing may be shorter so that the far side is covered too). Without ``start_xy`` the route
     starts on the line next to the sweep edge, at its end that makes the pattern turn
@@ -438,7 +471,7 @@ def sweep_waypoints(
     areas: see the module docstring (cells, routed transits).
     """
     direction = _check_direction(direction)
-    p, frame, local, stripes = _sweep_setup(polygon, swath_m, angle_rad)
+    p, frame, local, stripes = _sweep_setup(polygon, swath_m, angle_rad, rule)
     if not stripes.cells:  # degenerate sliver: no line meets it along a length
         return [area_centre(p)]
     router = _Router(local)

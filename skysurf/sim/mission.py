@@ -244,6 +244,7 @@ class Mission:
             lift_threshold_mps=so.lift_threshold_mps,
             lift_window_s=so.lift_window_s,
             camera_fov_deg=fov,
+            sweep_rule=sc.gliders.sweep_edge,
             q_u_m=so.q_u_m,
             grid_cell_m=so.lift_grid_cell_m,
             climb_airspeed_mps=g.metadata.limits.airspeed_min_mps + 3.5,

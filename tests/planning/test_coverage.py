@@ -17,6 +17,7 @@ from skysurf.planning.coverage import (
     expand_sweep_waypoints,
     exploration_waypoints,
     swath_width_m,
+    sweep_edge_angle,
     sweep_segments,
     sweep_waypoints,
     sweep_widest_edge,
@@ -112,16 +113,45 @@ def test_sweep_widest_edge(polygon: Polygon, deg: float) -> None:
     assert_allclose(math.degrees(sweep_widest_edge(polygon)), deg, atol=1e-9)
 
 
-def test_sweep_widest_edge_matches_brute_force() -> None:
+@pytest.mark.parametrize(
+    ("polygon", "deg"),
+    [
+        (box(0, 0, 3000, 1000), 0.0),  # 1000 m across the long edges: lanes along the strip
+        (box(0, 0, 1000, 3000), 90.0),
+        (box(0, 0, 1000, 1000), 90.0),  # a square: the two rules agree (the first edge)
+        (ROT_RECT, 30.0),
+        # 493 m across the hypotenuse, 500 m across the long leg
+        (Polygon([(0, 0), (3000, 0), (0, 500)]), math.degrees(math.atan2(500.0, -3000.0))),
+    ],
+)
+def test_sweep_edge_min_width(polygon: Polygon, deg: float) -> None:
+    assert_allclose(math.degrees(sweep_edge_angle(polygon)), deg, atol=1e-9)
+    assert_allclose(sweep_edge_angle(polygon, "min_width"), sweep_edge_angle(polygon))
+    assert sweep_edge_angle(polygon, "paper") == sweep_widest_edge(polygon)
+
+
+def test_sweep_edge_rules_agree_on_a_square_and_not_on_a_strip() -> None:
+    square, strip = box(0, 0, 6000, 6000), box(0, 0, 6000, 3000)
+    assert sweep_edge_angle(square, "paper") == sweep_edge_angle(square, "min_width")
+    few = sweep_segments(strip, 231.0)
+    many = sweep_segments(strip, 231.0, rule="paper")
+    assert (len(few), len(many)) == (13, 26)  # 6 km lanes, or 3 km lanes
+    with pytest.raises(ValueError, match="rule"):
+        sweep_edge_angle(strip, "widest")  # type: ignore[arg-type]
+
+
+@pytest.mark.parametrize("rule", ["min_width", "paper"])
+def test_sweep_edge_matches_brute_force(rule: str) -> None:
     v = np.asarray(PENTAGON.exterior.coords)[:-1]
-    best, best_angle = -1.0, None
+    sign = 1.0 if rule == "paper" else -1.0
+    best, best_angle = -math.inf, None
     for i in range(len(v)):
         a, b = v[i], v[(i + 1) % len(v)]
         e = (b - a) / np.linalg.norm(b - a)
-        d = np.abs((v - a) @ np.array([-e[1], e[0]])).max()
+        d = sign * np.abs((v - a) @ np.array([-e[1], e[0]])).max()
         if d > best + 1e-9:
             best, best_angle = d, math.atan2(e[1], e[0]) % math.pi
-    assert _same_line_angle(sweep_widest_edge(PENTAGON), best_angle) < 1e-9
+    assert _same_line_angle(sweep_edge_angle(PENTAGON, rule), best_angle) < 1e-9
 
 
 # --------------------------------------------------------------------------------------------
@@ -148,11 +178,12 @@ def test_sweep_covers_area_with_a_hole() -> None:
     assert _outside_m(HOLED, wps) <= 1.0
 
 
+@pytest.mark.parametrize("rule", ["min_width", "paper"])
 @pytest.mark.parametrize("name", list(AREAS))
-def test_sweep_lines_parallel_to_edge_and_spaced_by_swath(name: str) -> None:
+def test_sweep_lines_parallel_to_edge_and_spaced_by_swath(name: str, rule: str) -> None:
     polygon = AREAS[name]
-    angle = sweep_widest_edge(polygon)
-    lines = sweep_segments(polygon, SWATH)
+    angle = sweep_edge_angle(polygon, rule)
+    lines = sweep_segments(polygon, SWATH, rule=rule)
     normal = np.array([-math.sin(angle), math.cos(angle)])
     offsets = []
     for segs in lines:
@@ -167,7 +198,7 @@ def test_sweep_lines_parallel_to_edge_and_spaced_by_swath(name: str) -> None:
     lo, hi = sorted((offsets[0], offsets[-1]))
     assert_allclose([lo - across.min(), across.max() - hi], SWATH / 2, rtol=1e-9)
     # most of the route runs along the sweep lines
-    wps = np.asarray(sweep_waypoints(polygon, SWATH))
+    wps = np.asarray(sweep_waypoints(polygon, SWATH, rule=rule))
     legs = np.diff(wps, axis=0)
     length = np.hypot(legs[:, 0], legs[:, 1])
     along = [_same_line_angle(_angle_mod_pi(dx, dy), angle) < 1e-6 for dx, dy in legs]

@@ -336,6 +336,36 @@ def test_proposed_rho1_gives_each_glider_its_own_sub_area_and_pattern():
     assert (ev.kind == "assignment").sum() >= 3 and (ev.kind == "leader").any()
 
 
+def test_sub_area_sweeps_run_along_their_strips():
+    """Closed loop, proposed-rho1, 2 gliders on quick.toml's 2 km square: each sweeps a
+    2 km x 1 km strip. With the default sweep edge (min_width) the lanes run along the strip
+    (most of the sweeping heads along its long side); with the paper's literal rule they run
+    across it (1 km lanes, the long side only on the hops between them)."""
+    from skysurf.config.loader import parse_scenario
+
+    def along_fraction(rule: str) -> float:
+        data = _proposed("proposed-rho1", gliders=2, hours=0.1).model_dump()
+        data["gliders"]["sweep_edge"] = rule
+        m = Mission(parse_scenario(data, "test"))
+        tel = m.run().frames["telemetry"]
+        fractions = []
+        for gr in m.runs:
+            area = gr.pilot.area
+            minx, miny, maxx, maxy = area.bounds
+            long_is_x = (maxx - minx) > (maxy - miny)
+            long_m, short_m = max(maxx - minx, maxy - miny), min(maxx - minx, maxy - miny)
+            assert long_m == pytest.approx(2.0 * short_m)
+            own = tel[(tel.glider_id == gr.index + 1) & (tel.state == "follow_coverage")]
+            axis = math.pi / 2 if long_is_x else 0.0  # true heading of the long side
+            off = np.abs(np.angle(np.exp(2j * (own.heading_rad.to_numpy() - axis)))) / 2
+            fractions.append(float(np.mean(off < math.radians(20.0))))
+        return min(fractions) if rule == "min_width" else max(fractions)
+
+    # measured 0.96 and 0.65 (the northern glider first crosses 1 km to its strip); 0.11, 0.10
+    assert along_fraction("min_width") > 0.5
+    assert along_fraction("paper") < 0.25
+
+
 def test_proposed_rho0_shares_the_roi_with_distinct_patterns():
     m = Mission(_proposed("proposed-rho0"))
     patterns = [x.pattern for x in m.manager.assignments.values()]
