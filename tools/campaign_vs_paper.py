@@ -5,8 +5,9 @@ per glider (minutes, % of the mission and % of the time airborne), hours airborn
 ratios of each proposed variant to every baseline, beside the paper's figures (paper-notes
 section 2, tab_flight_time) and the oracle bound; each proposed-minus-baseline difference in
 climb and motor minutes with its bootstrap interval over the runs; how the flights to mapped
-lifts ended; and, from the truth, how often gliders fly into usable lift at all and how many
-others are near enough to use a lift one of them shares. Prints Markdown.
+lifts ended; from the truth, how often gliders fly into usable lift at all; how often two
+gliders see the same target; how many new targets an hour each way of flying finds; and how
+many others are near enough to use a lift one of them shares. Prints Markdown.
 
     python tools/campaign_vs_paper.py CAMPAIGN_DIR
 """
@@ -234,6 +235,49 @@ def lift_neighbours(campaign_dir: str, radius_m: float = 1500.0) -> pd.DataFrame
     return (100.0 * g.near / g.total.where(g.total > 0)).unstack(0)
 
 
+def redundancy(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
+    """Per (strategy, fleet size), mean over seeds: the targets each glider detected, summed
+    over the fleet, over the fleet's unique targets (1: no target seen by two gliders)."""
+    ok = runs[runs.status != "error"].set_index("run_id")
+    summed = gliders[gliders.run_id.isin(ok.index)].groupby("run_id").targets_detected_unique.sum()
+    ratio = summed / ok.targets_detected_unique.reindex(summed.index).where(lambda x: x > 0)
+    key = ok.loc[ratio.index, ["strategy", "n_gliders"]]
+    return ratio.groupby([key.strategy, key.n_gliders]).mean().unstack(0)
+
+
+def _activity(tel: pd.DataFrame) -> pd.Series:
+    """The coverage task while following coverage, else the soaring state."""
+    cov = tel.state == "follow_coverage"
+    return tel.state.where(~cov, "cover:" + tel.task.astype(str))
+
+
+def detection_rates(campaign_dir: str) -> pd.DataFrame:
+    """Per strategy (all runs) and activity: share of the glider-time airborne, and the targets
+    a glider detects for the first time per hour spent in it (one glider's new targets, so
+    what another glider saw first still counts): how productive each way of flying is."""
+    rows = []
+    for path in sorted(Path(campaign_dir).glob("runs/*/telemetry.parquet")):
+        tel = pd.read_parquet(path, columns=["t_s", "glider_id", "state", "task", "airborne"])
+        tel = tel[tel.airborne].copy()
+        tel["activity"] = _activity(tel)
+        det = pd.read_parquet(path.with_name("detections.parquet"))
+        first = det.groupby(["glider_id", "target_id"]).t_s.min().reset_index()
+        first["t_s"] = np.floor(first.t_s)  # the 1-Hz telemetry row of that second
+        hit = first.merge(tel[["t_s", "glider_id", "activity"]], on=["t_s", "glider_id"])
+        seconds = tel.groupby("activity").size()
+        new = hit.groupby("activity").size().reindex(seconds.index, fill_value=0)
+        strategy = _run_key(path.parent)[0]
+        for act in seconds.index:
+            rows.append((strategy, act, int(seconds[act]), int(new[act])))
+    df = pd.DataFrame(rows, columns=["strategy", "activity", "seconds", "new"])
+    if df.empty:
+        return df
+    g = df.groupby(["strategy", "activity"])[["seconds", "new"]].sum()
+    g["share_pct"] = 100.0 * g.seconds / g.groupby(level=0).seconds.transform("sum")
+    g["per_hour"] = 3600.0 * g.new / g.seconds
+    return g
+
+
 def _ratio(a: float, b: float, d: int) -> str:
     """a / b, or "-" when b is zero (nothing to compare with)."""
     return "-" if b == 0 or pd.isna(b) else f"{a / b:.{d}f}"
@@ -391,6 +435,38 @@ def report(campaign_dir: str) -> str:
                 f"| {name} | {r.hours:.1f} | {int(r.encounters)} | {_fmt(r.per_glider_hour, 2)}"
                 f" | {_fmt(r.detected_pct, 0)} | {_fmt(r.on_motor_pct, 0)} |"
             )
+    red = redundancy(runs, gliders)
+    if not red.empty:
+        cols = [c for c in strategy_order(red.columns)]
+        out.append("")
+        out.append(
+            "**Targets seen twice**: targets summed over a fleet's gliders / its unique targets"
+            " (mean over seeds; 1 = no target seen by two gliders)"
+        )
+        out.append("")
+        out.append("| gliders | " + " | ".join(cols) + " |")
+        out.append("|---:|" + "---:|" * len(cols))
+        for n, r in red.iterrows():
+            out.append(f"| {n} | " + " | ".join(_fmt(r[c], 2) for c in cols) + " |")
+    rates = detection_rates(campaign_dir)
+    if not rates.empty:
+        main_acts = rates[rates.share_pct >= 1.0].index.get_level_values(1).unique()
+        acts = sorted(main_acts, key=lambda a: -rates.xs(a, level=1).share_pct.sum())
+        cols = [c for c in strategy_order(rates.index.get_level_values(0).unique())]
+        out.append("")
+        out.append(
+            "**New targets per hour by activity** (all runs; a glider's own first detections"
+            " per hour in the activity, then its % of the time airborne)"
+        )
+        out.append("")
+        out.append("| activity | " + " | ".join(cols) + " |")
+        out.append("|---|" + "---:|" * len(cols))
+        for a in acts:
+            cells = []
+            for c in cols:
+                r = rates.loc[(c, a)] if (c, a) in rates.index else None
+                cells.append("-" if r is None else f"{r.per_hour:.1f} ({r.share_pct:.0f} %)")
+            out.append(f"| {a} | " + " | ".join(cells) + " |")
     near = lift_neighbours(campaign_dir)
     if not near.empty:
         cols = [c for c in strategy_order(near.columns) if c != "oracle"]

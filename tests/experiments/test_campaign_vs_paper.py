@@ -48,6 +48,8 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Acceptance comparisons",
         "Differences beside the seed noise",
         "Lift met at all",
+        "Targets seen twice",
+        "New targets per hour by activity",
         "Others within Delta_map",
     ):
         assert title in text
