@@ -287,6 +287,16 @@ def _fmt(x: float, d: int = 1) -> str:
     return "-" if pd.isna(x) else f"{x:.{d}f}"
 
 
+def _fleet_grid(out: list[str], title: str, frame: pd.DataFrame, digits: int) -> None:
+    """Append a fleet-size x strategy table (rows: fleet sizes, columns: strategies)."""
+    if frame.empty:
+        return
+    cols = [c for c in strategy_order(frame.columns)]
+    out += ["", title, "", "| gliders | " + " | ".join(cols) + " |", "|---:|" + "---:|" * len(cols)]
+    for n, r in frame.iterrows():
+        out.append(f"| {n} | " + " | ".join(_fmt(r[c], digits) for c in cols) + " |")
+
+
 def report(campaign_dir: str) -> str:
     runs, gliders = load_campaign(campaign_dir)
     t = per_fleet(runs, gliders)
@@ -435,19 +445,13 @@ def report(campaign_dir: str) -> str:
                 f"| {name} | {r.hours:.1f} | {int(r.encounters)} | {_fmt(r.per_glider_hour, 2)}"
                 f" | {_fmt(r.detected_pct, 0)} | {_fmt(r.on_motor_pct, 0)} |"
             )
-    red = redundancy(runs, gliders)
-    if not red.empty:
-        cols = [c for c in strategy_order(red.columns)]
-        out.append("")
-        out.append(
-            "**Targets seen twice**: targets summed over a fleet's gliders / its unique targets"
-            " (mean over seeds; 1 = no target seen by two gliders)"
-        )
-        out.append("")
-        out.append("| gliders | " + " | ".join(cols) + " |")
-        out.append("|---:|" + "---:|" * len(cols))
-        for n, r in red.iterrows():
-            out.append(f"| {n} | " + " | ".join(_fmt(r[c], 2) for c in cols) + " |")
+    _fleet_grid(
+        out,
+        "**Targets seen twice**: targets summed over a fleet's gliders / its unique targets"
+        " (mean over seeds; 1 = no target seen by two gliders)",
+        redundancy(runs, gliders),
+        2,
+    )
     rates = detection_rates(campaign_dir)
     if not rates.empty:
         main_acts = rates[rates.share_pct >= 1.0].index.get_level_values(1).unique()
@@ -468,18 +472,13 @@ def report(campaign_dir: str) -> str:
                 cells.append("-" if r is None else f"{r.per_hour:.1f} ({r.share_pct:.0f} %)")
             out.append(f"| {a} | " + " | ".join(cells) + " |")
     near = lift_neighbours(campaign_dir)
-    if not near.empty:
-        cols = [c for c in strategy_order(near.columns) if c != "oracle"]
-        out.append("")
-        out.append(
-            "**Others within Delta_map when lift is met**, % of the other airborne gliders"
-            " within 1.5 km of a glider at its first turn (who a shared lift could serve)"
-        )
-        out.append("")
-        out.append("| gliders | " + " | ".join(cols) + " |")
-        out.append("|---:|" + "---:|" * len(cols))
-        for n, r in near.iterrows():
-            out.append(f"| {n} | " + " | ".join(_fmt(r[c], 0) for c in cols) + " |")
+    _fleet_grid(
+        out,
+        "**Others within Delta_map when lift is met**, % of the other airborne gliders"
+        " within 1.5 km of a glider at its first turn (who a shared lift could serve)",
+        near.drop(columns="oracle", errors="ignore"),
+        0,
+    )
     return "\n".join(out)
 
 
