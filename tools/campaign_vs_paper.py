@@ -235,6 +235,32 @@ def lift_neighbours(campaign_dir: str, radius_m: float = 1500.0) -> pd.DataFrame
     return (100.0 * g.near / g.total.where(g.total > 0)).unstack(0)
 
 
+def targets_same_worlds(runs: pd.DataFrame) -> pd.DataFrame:
+    """Per (proposed variant, fleet size): unique targets over the best baseline's *in the same
+    world* (one seed gives every strategy the same thermals and targets), one ratio per seed;
+    the mean, lowest and highest ratio and the seeds won. Paired by world, the ratio is free of
+    the seed-to-seed spread of the field itself."""
+    ok = runs[runs.status != "error"]
+    t = ok.set_index(["strategy", "n_gliders", "seed"]).targets_detected_unique
+    rows = []
+    for p in PROPOSED:
+        if p not in t.index.get_level_values(0):
+            continue
+        for (n, seed), mine in t.loc[p].items():
+            base = [t.get((b, n, seed)) for b in BASELINES]
+            base = [x for x in base if x is not None and not pd.isna(x)]
+            if base and max(base) > 0:
+                rows.append((p, n, seed, mine / max(base)))
+    df = pd.DataFrame(rows, columns=["proposed", "n_gliders", "seed", "ratio"])
+    if df.empty:
+        return df
+    g = df.groupby(["proposed", "n_gliders"]).ratio.agg(
+        mean="mean", low="min", high="max", won=lambda r: int((r > 1.0).sum()), seeds="size"
+    )
+    order = sorted(g.index, key=lambda k: (PROPOSED.index(k[0]), k[1]))
+    return g.loc[order]
+
+
 def redundancy(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     """Per (strategy, fleet size), mean over seeds: the targets each glider detected, summed
     over the fleet, over the fleet's unique targets (1: no target seen by two gliders)."""
@@ -378,6 +404,21 @@ def report(campaign_dir: str) -> str:
             **{k: "yes" if v else "NO" for k, v in verdict.items()}
         )
     )
+    same = targets_same_worlds(runs)
+    if not same.empty:
+        out.append("")
+        out.append(
+            "**Unique targets in the same worlds**: per seed, proposed / the best baseline on"
+            " that seed (every strategy flies the same thermals and targets)"
+        )
+        out.append("")
+        out.append("| proposed | fleet | mean | lowest | highest | seeds won |")
+        out.append("|---|---:|---:|---:|---:|---:|")
+        for (p, n), r in same.iterrows():
+            out.append(
+                f"| {p} | {n} | {r['mean']:.2f} | {r.low:.2f} | {r.high:.2f}"
+                f" | {int(r.won)} of {int(r.seeds)} |"
+            )
     pairs = [(p, x) for p in PROPOSED for x in BASELINES if p in strategies and x in strategies]
     if pairs:
         out.append("")

@@ -46,6 +46,7 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Gliders that ended at the battery reserve",
         "Against the paper",
         "Acceptance comparisons",
+        "Unique targets in the same worlds",
         "Differences beside the seed noise",
         "Lift met at all",
         "Targets seen twice",
