@@ -244,7 +244,7 @@ class StartSpec(_Section):
 
 
 UnmanagedPatterns = Literal["independent", "edge_sweep"]
-"""How gliders without the global manager (semi-, non-cooperative, zero-knowledge, the oracle)
+"""How gliders without the global manager (semi-, non-cooperative, zero-knowledge)
 choose their first coverage pattern. ``independent``: each draws one pattern of the manager's
 level-1 repertoire (sweep or expand_sweep, either turn, lanes at 0/45/90/135 deg) from its own
 seeded stream, as gliders that "move independently of the others" would. ``edge_sweep``: all
