@@ -148,6 +148,56 @@ def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
     return table.loc[[s for s in strategy_order(table.index)]]
 
 
+def thermal_at_arrival(
+    world: pd.DataFrame, t_s: float, x_m: float, y_m: float, margin_m: float = 100.0
+) -> tuple[str, float]:
+    """From the truth: at a glider's arrival (t_s, x, y) at a mapped lift it did not find, was
+    a thermal still alive there (within its radius plus ``margin_m``; returns its remaining
+    life in s), or had one within 400 m died in the 15 min before ("died first"), or neither?"""
+    th = world[world.kind == "thermal"]
+    dist = np.hypot(th.x_m - x_m, th.y_m - y_m)
+    end = th.birth_s + th.life_s
+    alive = (th.birth_s <= t_s) & (end >= t_s) & (dist <= th.radius_m + margin_m)
+    if alive.any():
+        return "alive there", float((end - t_s)[alive].max())
+    if ((dist <= 400.0) & (end < t_s) & (end > t_s - 900.0)).any():
+        return "died first", float("nan")
+    return "none near", float("nan")
+
+
+def not_found_causes(campaign_dir: str) -> pd.DataFrame:
+    """Per strategy, the legs "not found at its position" (goto_outcomes): how many had their
+    thermal die before the glider arrived, how many arrived with it still alive (and the
+    median life it had left), and how many had no thermal near at all."""
+    rows = []
+    for events in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
+        ev = pd.read_parquet(events, columns=["t_s", "glider_id", "kind", "to_state", "reason"])
+        world = pd.read_parquet(events.with_name("world.parquet"))
+        tel = pd.read_parquet(
+            events.with_name("telemetry.parquet"), columns=["t_s", "glider_id", "x_m", "y_m"]
+        ).set_index(["t_s", "glider_id"])
+        strategy = _run_key(events.parent)[0]
+        st = ev[ev.kind == "state"].sort_values(["glider_id", "t_s"], kind="stable")
+        for g, gs in st.groupby("glider_id"):
+            to, why, ts = gs.to_state.tolist(), gs.reason.tolist(), gs.t_s.tolist()
+            for i, state in enumerate(to[:-1]):
+                if state != "go_to_mapped_lift" or _outcome(to, why, i) != (
+                    "not found at its position"
+                ):
+                    continue
+                key = (float(int(ts[i + 1])), g)  # the 1-Hz row of the arrival
+                if key not in tel.index:
+                    continue
+                x, y = tel.loc[key, ["x_m", "y_m"]]
+                rows.append((strategy, *thermal_at_arrival(world, ts[i + 1], x, y)))
+    df = pd.DataFrame(rows, columns=["strategy", "cause", "life_left_s"])
+    if df.empty:
+        return df
+    table = df.groupby(["strategy", "cause"]).size().unstack(fill_value=0)
+    table["median_life_left_s"] = df.groupby("strategy").life_left_s.median()
+    return table.loc[[s for s in strategy_order(table.index)]]
+
+
 LIFT_STATES = tuple(sorted(s.value for s in SOARING))  # first turn, exploit, chase lift
 
 
@@ -313,6 +363,11 @@ def _fmt(x: float, d: int = 1) -> str:
     return "-" if pd.isna(x) else f"{x:.{d}f}"
 
 
+def _titled(out: list[str], title: str) -> None:
+    """Append a section title between blank lines."""
+    out += ["", title, ""]
+
+
 def _fleet_grid(out: list[str], title: str, frame: pd.DataFrame, digits: int) -> None:
     """Append a fleet-size x strategy table (rows: fleet sizes, columns: strategies)."""
     if frame.empty:
@@ -406,12 +461,11 @@ def report(campaign_dir: str) -> str:
     )
     same = targets_same_worlds(runs)
     if not same.empty:
-        out.append("")
-        out.append(
+        _titled(
+            out,
             "**Unique targets in the same worlds**: per seed, proposed / the best baseline on"
-            " that seed (every strategy flies the same thermals and targets)"
+            " that seed (every strategy flies the same thermals and targets)",
         )
-        out.append("")
         out.append("| proposed | fleet | mean | lowest | highest | seeds won |")
         out.append("|---|---:|---:|---:|---:|---:|")
         for (p, n), r in same.iterrows():
@@ -421,12 +475,11 @@ def report(campaign_dir: str) -> str:
             )
     pairs = [(p, x) for p in PROPOSED for x in BASELINES if p in strategies and x in strategies]
     if pairs:
-        out.append("")
-        out.append(
+        _titled(
+            out,
             "**Differences beside the seed noise**: proposed minus baseline, minutes per glider"
-            " (mean over fleet sizes), with the 95 % bootstrap interval over the runs"
+            " (mean over fleet sizes), with the 95 % bootstrap interval over the runs",
         )
-        out.append("")
         out.append("| proposed | baseline | climb | interval | motor | interval |")
         out.append("|---|---|---:|---|---:|---|")
         for p, x in pairs:
@@ -469,14 +522,29 @@ def report(campaign_dir: str) -> str:
             out.append(
                 f"| {name} | {int(r.sum())} | " + " | ".join(str(int(r[c])) for c in cols) + " |"
             )
+    causes = not_found_causes(campaign_dir)
+    if not causes.empty:
+        _titled(
+            out,
+            "**Mapped lifts not found, from the truth**: at the glider's arrival, its thermal"
+            " had died, or was still alive there (median life left), or none was near",
+        )
+        kinds = [c for c in ("died first", "alive there", "none near") if c in causes.columns]
+        out.append("| strategy | " + " | ".join(kinds) + " | median life left (s) |")
+        out.append("|---|" + "---:|" * (len(kinds) + 1))
+        for name, r in causes.iterrows():
+            out.append(
+                f"| {name} | "
+                + " | ".join(str(int(r[c])) for c in kinds)
+                + f" | {_fmt(r.median_life_left_s, 0)} |"
+            )
     enc = encounters(campaign_dir)
     if not enc.empty:
-        out.append("")
-        out.append(
+        _titled(
+            out,
             "**Lift met at all** (from the truth: airborne and not already circling, the glider"
-            " enters lift above 0.5 m/s; detected = a lift state within 30 s)"
+            " enters lift above 0.5 m/s; detected = a lift state within 30 s)",
         )
-        out.append("")
         out.append(
             "| strategy | glider-hours | encounters | per glider-hour | detected % | on motor % |"
         )
@@ -498,12 +566,11 @@ def report(campaign_dir: str) -> str:
         main_acts = rates[rates.share_pct >= 1.0].index.get_level_values(1).unique()
         acts = sorted(main_acts, key=lambda a: -rates.xs(a, level=1).share_pct.sum())
         cols = [c for c in strategy_order(rates.index.get_level_values(0).unique())]
-        out.append("")
-        out.append(
+        _titled(
+            out,
             "**New targets per hour by activity** (all runs; a glider's own first detections"
-            " per hour in the activity, then its % of the time airborne)"
+            " per hour in the activity, then its % of the time airborne)",
         )
-        out.append("")
         out.append("| activity | " + " | ".join(cols) + " |")
         out.append("|---|" + "---:|" * len(cols))
         for a in acts:

@@ -159,3 +159,26 @@ def test_the_difference_interval_separates_real_differences_from_seed_noise():
     d, lo, hi = cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative")
     assert d == pytest.approx(0.0) and lo < 0.0 < hi  # the same climb: the interval spans 0
     assert cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative", seed=0) == (d, lo, hi)
+
+
+def test_a_mapped_lift_not_found_is_told_apart_by_the_truth():
+    """At the arrival: a thermal still alive there (its life left), one that died nearby
+    shortly before, or none near."""
+    cvp = _tool()
+    world = pd.DataFrame(
+        {
+            "id": [1, 2, 3],
+            "kind": ["thermal", "thermal", "target"],
+            "x_m": [0.0, 1000.0, 2000.0],
+            "y_m": [0.0, 0.0, 0.0],
+            "radius_m": [60.0, 80.0, 0.0],
+            "strength_mps": [2.0, 2.0, 0.0],
+            "birth_s": [0.0, 0.0, 0.0],
+            "life_s": [500.0, 300.0, 9000.0],
+        }
+    )
+    assert cvp.thermal_at_arrival(world, 400.0, 120.0, 0.0) == ("alive there", 100.0)
+    assert cvp.thermal_at_arrival(world, 400.0, 170.0, 0.0)[0] == "none near"  # 110 m > 60+100
+    assert cvp.thermal_at_arrival(world, 600.0, 1200.0, 0.0)[0] == "died first"
+    assert cvp.thermal_at_arrival(world, 1300.0, 1200.0, 0.0)[0] == "none near"  # 1000 s ago
+    assert cvp.thermal_at_arrival(world, 400.0, 2000.0, 0.0)[0] == "none near"  # a target
