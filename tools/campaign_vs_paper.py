@@ -128,19 +128,24 @@ def _outcome(to: list[str], why: list[str], i: int) -> str:
     return "other"
 
 
+def _legs(events: Path):
+    """Every go_to_mapped_lift leg of one run: (glider id, its outcome, the time it ended)."""
+    ev = pd.read_parquet(events, columns=["t_s", "glider_id", "kind", "to_state", "reason"])
+    st = ev[ev.kind == "state"].sort_values(["glider_id", "t_s"], kind="stable")
+    for g, gs in st.groupby("glider_id"):
+        to, why, ts = gs.to_state.tolist(), gs.reason.tolist(), gs.t_s.tolist()
+        for i, state in enumerate(to[:-1]):
+            if state == "go_to_mapped_lift":
+                yield g, _outcome(to, why, i), ts[i + 1]
+
+
 def goto_outcomes(campaign_dir: str) -> pd.DataFrame:
     """Every go_to_mapped_lift leg of every run and how it ended (a first turn that turned
     into a climb counts as climbed): strategies down, outcomes across, counts."""
     rows = []
     for events in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
-        ev = pd.read_parquet(events, columns=["t_s", "glider_id", "kind", "to_state", "reason"])
         strategy = _run_key(events.parent)[0]
-        st = ev[ev.kind == "state"].sort_values(["glider_id", "t_s"], kind="stable")
-        for _, gs in st.groupby("glider_id"):
-            to, why = gs.to_state.tolist(), gs.reason.tolist()
-            for i, state in enumerate(to[:-1]):
-                if state == "go_to_mapped_lift":
-                    rows.append((strategy, _outcome(to, why, i)))
+        rows += [(strategy, outcome) for _, outcome, _ in _legs(events)]
     df = pd.DataFrame(rows, columns=["strategy", "outcome"])
     if df.empty:
         return df
@@ -171,25 +176,17 @@ def not_found_causes(campaign_dir: str) -> pd.DataFrame:
     median life it had left), and how many had no thermal near at all."""
     rows = []
     for events in sorted(Path(campaign_dir).glob("runs/*/events.parquet")):
-        ev = pd.read_parquet(events, columns=["t_s", "glider_id", "kind", "to_state", "reason"])
         world = pd.read_parquet(events.with_name("world.parquet"))
         tel = pd.read_parquet(
             events.with_name("telemetry.parquet"), columns=["t_s", "glider_id", "x_m", "y_m"]
         ).set_index(["t_s", "glider_id"])
         strategy = _run_key(events.parent)[0]
-        st = ev[ev.kind == "state"].sort_values(["glider_id", "t_s"], kind="stable")
-        for g, gs in st.groupby("glider_id"):
-            to, why, ts = gs.to_state.tolist(), gs.reason.tolist(), gs.t_s.tolist()
-            for i, state in enumerate(to[:-1]):
-                if state != "go_to_mapped_lift" or _outcome(to, why, i) != (
-                    "not found at its position"
-                ):
-                    continue
-                key = (float(int(ts[i + 1])), g)  # the 1-Hz row of the arrival
-                if key not in tel.index:
-                    continue
-                x, y = tel.loc[key, ["x_m", "y_m"]]
-                rows.append((strategy, *thermal_at_arrival(world, ts[i + 1], x, y)))
+        for g, outcome, t_end in _legs(events):
+            key = (float(int(t_end)), g)  # the 1-Hz row of the arrival
+            if outcome != "not found at its position" or key not in tel.index:
+                continue
+            x, y = tel.loc[key, ["x_m", "y_m"]]
+            rows.append((strategy, *thermal_at_arrival(world, t_end, x, y)))
     df = pd.DataFrame(rows, columns=["strategy", "cause", "life_left_s"])
     if df.empty:
         return df

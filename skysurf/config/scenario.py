@@ -33,6 +33,7 @@ from shapely.validation import explain_validity
 
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.planning.bench.config import BenchPathsConfig
+from skysurf.planning.coverage import SweepRule
 from skysurf.sim.rates import Rates
 from skysurf.world.thermals import Thermal, ThermalSpawnConfig, mature_thermal
 
@@ -252,14 +253,6 @@ start on Alg. 2's sweep with lanes along the sweep edge (turns alternating): a k
 for single-glider test scenarios and, with several gliders, a deliberate stress set-up whose
 tracks cross again and again (scenarios/no_fly.toml), not a baseline."""
 
-SweepEdge = Literal["min_width", "paper"]
-"""Alg. 2's sweep edge, which the sweep lanes run parallel to (every strategy alike).
-``min_width``: the edge across which the area is narrowest, so the lanes are the fewest and
-longest (lanes along a strip, not across it). ``paper``: the paper's words read literally,
-the edge whose farthest vertex is the farthest (a strip swept with many short lanes). The two
-agree on a square RoI; they differ on sub-areas (proposed-rho1) and elongated RoIs. README,
-"Sweep lines"."""
-
 
 class GlidersConfig(_Section):
     """[gliders]: fleet size, start altitude, optional explicit starts, how unmanaged gliders
@@ -269,7 +262,9 @@ class GlidersConfig(_Section):
     start_alt_m: Float = 500.0
     start: tuple[StartSpec, ...] | None = None
     unmanaged_patterns: UnmanagedPatterns = "independent"
-    sweep_edge: SweepEdge = "min_width"
+    # Alg. 2's sweep edge for every strategy: "min_width" (lanes along a strip) or "paper"
+    # (the literal reading: across it); they agree on a square. README, "Sweep lines".
+    sweep_edge: SweepRule = "min_width"
 
     @model_validator(mode="after")
     def _enough_starts(self) -> GlidersConfig:

@@ -31,7 +31,7 @@ import heapq
 import itertools
 import math
 from collections.abc import Sequence
-from typing import Literal
+from typing import Literal, get_args
 
 import numpy as np
 import shapely
@@ -235,7 +235,7 @@ def _dedupe(points: list[XY]) -> list[XY]:
 
 
 SweepRule = Literal["min_width", "paper"]
-SWEEP_RULES: tuple[str, ...] = ("min_width", "paper")
+SWEEP_RULES: tuple[str, ...] = get_args(SweepRule)
 
 
 def _sweep_edge(p: Polygon, rule: SweepRule = "min_width") -> float:
