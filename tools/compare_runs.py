@@ -1,0 +1,226 @@
+"""Fly the same runs on two commits and diff every file of their run folders.
+
+A change of structure must not change behaviour. This tool proves it: it checks out each
+commit into a git worktree of its own, flies the reference runs there (`python -m skysurf
+run`, that commit's code and bundled airframe), and compares the run folders file by file.
+Parquet tables are compared as tables (columns, dtypes and every value, bit for bit; NaN
+equals NaN); JSON files key by key; anything else byte for byte. Only fields that are
+allowed to differ between two flights of the same run are ignored: versions and commit
+hashes, timestamps, wall-clock times and the path of the checkout's airframe folder.
+
+    python tools/compare_runs.py OLD NEW                # all reference runs
+    python tools/compare_runs.py OLD NEW --set quick    # the 15-min runs only
+    python tools/compare_runs.py HEAD~1 HEAD --strategies oracle --jobs 2
+
+Runs are cached per commit (`--cache`, default ~/.cache/skysurf-compare/<sha>/), so comparing
+many commits against one base flies the base once. Exit 0 when every file is identical, 1
+when something differs (each difference printed), 2 on bad input.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+import os
+import shutil
+import subprocess
+import sys
+from collections.abc import Iterator
+from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
+from pathlib import Path
+
+STRATEGIES = (
+    "proposed-rho1",
+    "proposed-rho0",
+    "semi-cooperative",
+    "non-cooperative",
+    "zero-knowledge",
+    "oracle",
+)
+
+# JSON keys that legitimately differ between two flights of the same run
+IGNORED_KEYS = frozenset(
+    {"skysurf", "git_commit", "started_utc", "finished_utc", "wall_s", "aircraft", "version"}
+)
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """One reference run: a name for its folder and the `skysurf run` arguments."""
+
+    name: str
+    args: tuple[str, ...]
+
+
+def reference_runs(which: str, strategies: tuple[str, ...]) -> list[RunSpec]:
+    """The runs of the behaviour check: quick (3 gliders, seed 4) and paper (4 gliders, 1 h)."""
+    runs: list[RunSpec] = []
+    for s in strategies:
+        if which in ("quick", "all"):
+            q = ("scenarios/quick.toml", "--gliders", "3", "--seed", "4", "--strategy", s)
+            runs.append(RunSpec(f"quick-{s}", q))
+        if which in ("paper", "all"):
+            p = ("scenarios/paper.toml", "--gliders", "4", "--duration-h", "1", "--seed", "2")
+            runs.append(RunSpec(f"paper-{s}", (*p, "--strategy", s)))
+    return runs
+
+
+def resolve(repo: Path, rev: str) -> str:
+    """The full sha of a revision, or exit 2 naming it."""
+    out = subprocess.run(
+        ["git", "-C", str(repo), "rev-parse", "--verify", f"{rev}^{{commit}}"],
+        capture_output=True,
+        text=True,
+    )
+    if out.returncode != 0:
+        sys.exit(f"compare_runs: {rev}: not a commit of {repo}")
+    return out.stdout.strip()
+
+
+def checkout(repo: Path, sha: str, cache: Path) -> Path:
+    """A worktree of `sha` (made once, kept in the cache)."""
+    tree = cache / sha / "tree"
+    if not (tree / "skysurf").is_dir():
+        if tree.exists():
+            shutil.rmtree(tree)
+        subprocess.run(["git", "-C", str(repo), "worktree", "prune"], check=True)
+        subprocess.run(
+            ["git", "-C", str(repo), "worktree", "add", "--detach", "--force", str(tree), sha],
+            check=True,
+            capture_output=True,
+        )
+    return tree
+
+
+def fly(tree: Path, out: Path, spec: RunSpec) -> Path:
+    """Fly one run with the commit's own code (cached: a finished folder is reused)."""
+    folder = out / spec.name
+    if (folder / "summary.json").is_file():
+        return folder
+    if folder.exists():
+        shutil.rmtree(folder)
+    env = {**os.environ, "PYTHONPATH": str(tree)}
+    cmd = [sys.executable, "-m", "skysurf", "run", *spec.args, "--out", str(folder), "--quiet"]
+    done = subprocess.run(cmd, cwd=tree, env=env, capture_output=True, text=True)
+    if done.returncode != 0:
+        tail = (done.stderr or done.stdout).strip().splitlines()[-1:] or ["?"]
+        print(f"  {spec.name}: exit {done.returncode} at {tree.name}: {tail[0]}")
+    return folder
+
+
+def _json_diff(a: object, b: object, where: str) -> Iterator[str]:
+    if isinstance(a, dict) and isinstance(b, dict):
+        for k in sorted(set(a) | set(b)):
+            if k in IGNORED_KEYS:
+                continue
+            if k not in a or k not in b:
+                yield f"{where}.{k}: only in {'new' if k in b else 'old'}"
+            else:
+                yield from _json_diff(a[k], b[k], f"{where}.{k}")
+    elif isinstance(a, list) and isinstance(b, list):
+        if len(a) != len(b):
+            yield f"{where}: {len(a)} items -> {len(b)}"
+        for i, (x, y) in enumerate(zip(a, b, strict=False)):
+            yield from _json_diff(x, y, f"{where}[{i}]")
+    elif isinstance(a, float) and isinstance(b, float) and math.isnan(a) and math.isnan(b):
+        return
+    elif a != b or type(a) is not type(b):
+        yield f"{where}: {a!r} -> {b!r}"
+
+
+def _parquet_diff(old: Path, new: Path) -> Iterator[str]:
+    import numpy as np
+    import pandas as pd
+
+    a, b = pd.read_parquet(old), pd.read_parquet(new)
+    if list(a.columns) != list(b.columns):
+        gone = [c for c in a.columns if c not in b.columns]
+        added = [c for c in b.columns if c not in a.columns]
+        yield f"columns differ (removed {gone}, added {added}, or reordered)"
+        return
+    if len(a) != len(b):
+        yield f"{len(a)} rows -> {len(b)}"
+        return
+    for c in a.columns:
+        x, y = a[c], b[c]
+        if x.dtype != y.dtype:
+            yield f"column {c}: dtype {x.dtype} -> {y.dtype}"
+            continue
+        if x.dtype.kind in "fc":
+            xv, yv = x.to_numpy(), y.to_numpy()
+            same = (xv == yv) | (np.isnan(xv) & np.isnan(yv))
+        else:
+            same = (x.isna() & y.isna()) | (x == y).fillna(False)
+            same = same.to_numpy()
+        if not same.all():
+            i = int(np.argmin(same))
+            yield f"column {c}: {int((~same).sum())} rows differ (first row {i}: {x.iloc[i]!r} -> {y.iloc[i]!r})"
+
+
+def diff_folders(old: Path, new: Path) -> list[str]:
+    """Every difference between two run folders, as lines."""
+    lines: list[str] = []
+    names = sorted({p.name for p in old.iterdir()} | {p.name for p in new.iterdir()})
+    for name in names:
+        a, b = old / name, new / name
+        if not a.exists() or not b.exists():
+            lines.append(f"{name}: only in {'new' if b.exists() else 'old'}")
+        elif a.is_dir() or b.is_dir():
+            if a.is_dir() and b.is_dir():
+                lines += [f"{name}/{d}" for d in diff_folders(a, b)]
+            else:
+                lines.append(f"{name}: a folder on one side only")
+        elif name.endswith(".parquet"):
+            lines += [f"{name}: {d}" for d in _parquet_diff(a, b)]
+        elif name.endswith(".json"):
+            ja, jb = json.loads(a.read_text()), json.loads(b.read_text())
+            lines += [f"{name}: {d}" for d in _json_diff(ja, jb, "")]
+        elif a.read_bytes() != b.read_bytes():
+            lines.append(f"{name}: bytes differ")
+    return lines
+
+
+def main(argv: list[str] | None = None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("old", help="the commit before the change (any git revision)")
+    p.add_argument("new", help="the commit after it")
+    p.add_argument("--set", choices=("quick", "paper", "all"), default="all", dest="which")
+    p.add_argument("--strategies", default=",".join(STRATEGIES), help="comma-separated")
+    p.add_argument("--jobs", type=int, default=2, help="runs flown at once")
+    p.add_argument("--repo", type=Path, default=Path(__file__).resolve().parents[1])
+    p.add_argument(
+        "--cache", type=Path, default=Path.home() / ".cache" / "skysurf-compare", help="run cache"
+    )
+    a = p.parse_args(argv)
+    strategies = tuple(s for s in a.strategies.split(",") if s)
+    unknown = [s for s in strategies if s not in STRATEGIES]
+    if unknown:
+        sys.exit(f"compare_runs: --strategies: unknown {unknown}; known: {', '.join(STRATEGIES)}")
+    specs = reference_runs(a.which, strategies)
+    shas = [resolve(a.repo, r) for r in (a.old, a.new)]
+    trees = [checkout(a.repo, s, a.cache) for s in shas]
+    outs = [a.cache / s / "runs" for s in shas]
+    jobs = [(t, o, spec) for spec in specs for t, o in zip(trees, outs, strict=True)]
+    print(f"old {shas[0][:10]}  new {shas[1][:10]}  {len(specs)} runs")
+    with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
+        list(pool.map(lambda j: fly(*j), jobs))
+    n_diff = 0
+    for spec in specs:
+        old, new = (o / spec.name for o in outs)
+        if not (old / "summary.json").is_file() or not (new / "summary.json").is_file():
+            print(f"{spec.name}: FAILED to fly on {'old' if not old.is_dir() else 'new'}")
+            n_diff += 1
+            continue
+        lines = diff_folders(old, new)
+        print(f"{spec.name}: {'identical' if not lines else f'{len(lines)} differences'}")
+        for line in lines:
+            print(f"    {line}")
+        n_diff += bool(lines)
+    print(f"{len(specs) - n_diff} of {len(specs)} run folders identical")
+    return 0 if n_diff == 0 else 1
+
+
+if __name__ == "__main__":
+    sys.exit(main())
