@@ -156,7 +156,8 @@ def _parquet_diff(old: Path, new: Path) -> Iterator[str]:
             same = same.to_numpy()
         if not same.all():
             i = int(np.argmin(same))
-            yield f"column {c}: {int((~same).sum())} rows differ (first row {i}: {x.iloc[i]!r} -> {y.iloc[i]!r})"
+            n = int((~same).sum())
+            yield f"column {c}: {n} rows differ (first, row {i}: {x.iloc[i]!r} -> {y.iloc[i]!r})"
 
 
 def diff_folders(old: Path, new: Path) -> list[str]:
