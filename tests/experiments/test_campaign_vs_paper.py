@@ -1,24 +1,17 @@
-"""tools/campaign_vs_paper.py on a tiny campaign: every section, the verdict, the legs."""
+"""skysurf.experiments.vs_paper on a tiny campaign: every section, the verdict, the legs."""
 
 from __future__ import annotations
 
-import importlib.util
 from pathlib import Path
 
 import pandas as pd
 import pytest
 
 from skysurf.experiments import CampaignSpec, parse_fleet, parse_seeds, run_campaign
+from skysurf.experiments import vs_paper as cvp
 from skysurf.experiments.tables import load_campaign
 
 REPO = Path(__file__).resolve().parents[2]
-
-
-def _tool():
-    spec = importlib.util.spec_from_file_location("cvp", REPO / "tools" / "campaign_vs_paper.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
-    return mod
 
 
 @pytest.fixture(scope="module")
@@ -37,7 +30,6 @@ def campaign(tmp_path_factory):
 
 
 def test_the_comparison_has_every_section_and_a_verdict(campaign):
-    cvp = _tool()
     text = cvp.report(str(campaign))
     for title in (
         "Unique targets detected by the fleet",
@@ -63,7 +55,6 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
 
 
 def test_every_flight_to_a_mapped_lift_gets_one_outcome():
-    cvp = _tool()
     to = [
         "go_to_mapped_lift",
         "searching_orbit",
@@ -81,7 +72,6 @@ def test_every_flight_to_a_mapped_lift_gets_one_outcome():
 
 
 def test_fresh_encounters_count_entries_into_lift_and_what_followed():
-    cvp = _tool()
     t = [float(i) for i in range(12)]
     lift = [0, 1, 1, 0, 0, 1, 0, 0, 1, 1, 0, 0]
     state = [
@@ -113,7 +103,6 @@ def test_fresh_encounters_count_entries_into_lift_and_what_followed():
 
 
 def test_neighbours_at_lift_count_the_others_within_the_radius():
-    cvp = _tool()
     ev = pd.DataFrame(
         {
             "t_s": [5.0, 7.0],
@@ -150,7 +139,6 @@ def _synthetic(climb_a_s, climb_b_s, seeds=3, fleets=(2, 3)):
 
 
 def test_the_difference_interval_separates_real_differences_from_seed_noise():
-    cvp = _tool()
     noise = [0.0, 240.0, 120.0]  # per seed, shared by both strategies' gliders in that seed
     runs, gl = _synthetic(lambda k, i: 600.0 + noise[k], lambda k, i: 300.0 + noise[k])
     d, lo, hi = cvp.difference_ci(runs, gl, "proposed-rho1", "non-cooperative")
@@ -164,7 +152,6 @@ def test_the_difference_interval_separates_real_differences_from_seed_noise():
 def test_a_mapped_lift_not_found_is_told_apart_by_the_truth():
     """At the arrival: a thermal still alive there (its life left), one that died nearby
     shortly before, or none near."""
-    cvp = _tool()
     world = pd.DataFrame(
         {
             "id": [1, 2, 3],
