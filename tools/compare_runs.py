@@ -20,6 +20,7 @@ when something differs (each difference printed), 2 on bad input.
 from __future__ import annotations
 
 import argparse
+import fcntl
 import json
 import math
 import os
@@ -95,8 +96,19 @@ def checkout(repo: Path, sha: str, cache: Path) -> Path:
 
 
 def fly(tree: Path, out: Path, spec: RunSpec) -> Path:
-    """Fly one run with the commit's own code (cached: a finished folder is reused)."""
+    """Fly one run with the commit's own code (cached: a finished folder is reused).
+
+    A lock file per run lets several comparisons share one cache: a second one waits for
+    the first to finish the run and then reuses it.
+    """
     folder = out / spec.name
+    out.mkdir(parents=True, exist_ok=True)
+    with open(out / f".{spec.name}.lock", "w") as lock:
+        fcntl.flock(lock, fcntl.LOCK_EX)
+        return _fly_locked(tree, folder, spec)
+
+
+def _fly_locked(tree: Path, folder: Path, spec: RunSpec) -> Path:
     if (folder / "summary.json").is_file():
         return folder
     if folder.exists():
