@@ -46,10 +46,15 @@ def test_the_comparison_has_every_section_and_a_verdict(campaign):
         "Others within Delta_map",
     ):
         assert title in text
-    assert "| proposed-rho1 | 2 |" in text  # the ratio row of the only proposed variant
-    assert "Holds at every fleet size: more unique targets " in text
-    assert "| proposed-rho1 | 1.55 |" not in text  # computed here, not copied from a README
-    table = cvp.per_fleet(*load_campaign(campaign))
+    # the acceptance row and verdict come from this campaign's own runs, worked out here
+    runs, gliders = load_campaign(campaign)
+    targets = runs.set_index("strategy").targets_detected_unique
+    mine, base = targets["proposed-rho1"], targets["non-cooperative"]
+    assert base > 0
+    assert f"| proposed-rho1 | 2 | {mine / base:.2f} |" in text
+    more = "yes" if mine > base else "NO"
+    assert f"Holds at every fleet size: more unique targets {more};" in text
+    table = cvp.per_fleet(runs, gliders)
     assert set(table.index) == {("proposed-rho1", 2), ("non-cooperative", 2)}
     assert (table.seeds == 1).all() and (table.airborne_h > 0.0).all()
 

@@ -118,12 +118,28 @@ def test_route_around_a_zone_takes_a_corner():
 
 
 def test_head_on_conflict_is_detected_and_evaded():
-    pl = HwHPlanner(cfg(), None)
+    """An intruder that holds its course straight at us: the first hop turns away (within the
+    turn-rate limit), and replanning every hop keeps R_safe from it all the way past."""
+    c = cfg()
+    pl = HwHPlanner(c, None)
     own = Occupant(0.0, 0.0, 300.0, 0.0, V)
     other = Occupant(0.0, 400.0, 300.0, math.pi, V)  # coming straight at us
     hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [other])
     assert hop.conflict and hop.reason == "evade"
-    assert abs(hop.heading_rad) > 0.0
+    assert 0.1 < abs(hop.heading_rad) <= c.turn_rate_max_rad_s * c.hop_s + 1e-9
+    closest = math.inf
+    for _ in range(round(40.0 / c.hop_s)):  # 40 s: the intruder is long past
+        hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [other])
+        for s in np.linspace(0.0, c.hop_s, 11):
+            mine = (
+                own.x_m + s * hop.airspeed_mps * math.sin(hop.heading_rad),
+                own.y_m + s * hop.airspeed_mps * math.cos(hop.heading_rad),
+            )
+            theirs = predict(other, [s])[0]
+            closest = min(closest, math.hypot(mine[0] - theirs[0], mine[1] - theirs[1]))
+        own, other = _fly(own, hop, c.hop_s), predict_occupant(other, c.hop_s)
+    assert closest >= c.r_safe_m
+    assert own.y_m > other.y_m + 100.0  # and we went on past it
 
 
 def test_no_conflict_when_separated_in_altitude_or_far():
@@ -158,6 +174,17 @@ def test_recorded_track_on_the_route_is_a_conflict():
     track = np.array([[x, 150.0, 300.0] for x in np.linspace(-20.0, 20.0, 5)])
     hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [], recorded=[track])
     assert hop.conflict
+
+
+def predict_occupant(occ: Occupant, dt: float) -> Occupant:
+    """The occupant dt later on its predicted (straight or circling) track."""
+    x, y, z = predict(occ, [dt])[0]
+    return occ._replace(
+        x_m=float(x),
+        y_m=float(y),
+        z_m=float(z),
+        heading_rad=occ.heading_rad + occ.turn_rate_rad_s * dt,
+    )
 
 
 def _fly(occ: Occupant, hop, dt: float) -> Occupant:

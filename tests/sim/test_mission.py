@@ -237,8 +237,16 @@ def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
     assert (after.strength_mps > 1.0).any()  # the thermal was mapped afresh on leaving
 
 
+def _pair_distance_m(tel: pd.DataFrame) -> pd.Series:
+    """3-D distance between gliders 1 and 2 at each telemetry row (1 Hz, the decision tick)."""
+    xyz = tel.pivot_table(index="t_s", columns="glider_id", values=["x_m", "y_m", "alt_m"])
+    return np.sqrt(sum((xyz[k][1] - xyz[k][2]) ** 2 for k in ("x_m", "y_m", "alt_m")))
+
+
 def test_semi_cooperative_shares_lift_within_radio_range():
-    """Two gliders near one strong thermal: the one that finds it tells the other."""
+    """Two gliders near one strong thermal, a radio range (1.7 km) they are out of about a
+    third of the time: the one that finds the lift tells the other, and the monitors measure
+    what the telemetry shows (the share of ticks in range; the closest approach)."""
     from skysurf.config.loader import parse_scenario
 
     data = load_scenario(SCEN / "one_thermal.toml").model_dump()
@@ -249,11 +257,20 @@ def test_semi_cooperative_shares_lift_within_radio_range():
     ]
     data["strategy"] = "semi-cooperative"
     data["duration_h"] = 0.1
+    data["soaring"]["radio_range_m"] = 1700.0
     m = Mission(parse_scenario(data, "two-gliders"))
     r = m.run()
     c = r.summary["constraints"]
     assert c["lift_messages_delivered"] >= 1
-    assert 0.0 <= c["network_connected_frac"] <= 1.0 and c["min_separation_m"] > 0.0
+    tel = r.frames["telemetry"]
+    d = _pair_distance_m(tel)
+    in_range = float((d <= 1700.0).mean())
+    assert 0.2 < in_range < 0.9  # the set-up really goes in and out of range
+    assert c["network_connected_frac"] == pytest.approx(in_range, abs=0.01)
+    # measured at the guidance rate (10 Hz) from the start, so at most as far as the closest
+    # 1-Hz row, and no closer than two gliders can come in the second before a row
+    closing_m = tel.tas_mps.max() * 2 * 1.0
+    assert d.min() - closing_m <= c["min_separation_m"] <= d.min() + 1.0
     shared = [f for f in m.runs[1].pilot.lift_map.features if f.source == "1"]
     assert shared, "glider 2 should hold glider 1's lift report"
     # a non-cooperative fleet in the same set-up keeps its maps to itself
