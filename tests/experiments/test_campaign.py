@@ -16,10 +16,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
+from skysurf.cli.campaign import campaign_cli
 from skysurf.errors import InputError
 from skysurf.experiments import (
     CampaignSpec,
-    campaign_cli,
     parse_fleet,
     parse_seeds,
     parse_strategies,

@@ -46,7 +46,7 @@ def test_tune_writes_its_folder(tmp_path):
 
 
 def test_cli_channels_are_the_autopilot_channels():
-    from skysurf import cli_tune
+    from skysurf.cli import tune as cli_tune
     from skysurf.tuning.space import CHANNELS
 
     assert cli_tune.CHANNELS == CHANNELS

@@ -30,7 +30,7 @@ def register(subparsers) -> None:
     p.add_argument("--seed", type=int, default=1, help="seed of the tuner")
     p.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
     p.add_argument("--out", metavar="DIR", default=None, help="output folder")
-    p.set_defaults(func=run_tune)
+    p.set_defaults(func=cmd)
 
 
 def _check(args: argparse.Namespace) -> None:
@@ -50,7 +50,7 @@ def _check(args: argparse.Namespace) -> None:
             )
 
 
-def run_tune(args: argparse.Namespace) -> int:
+def cmd(args: argparse.Namespace) -> int:
     from skysurf.fdm.airframe import resolve_airframe
     from skysurf.fdm.quiet import console
     from skysurf.sim.recorder import write_json, write_parquet

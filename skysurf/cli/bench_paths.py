@@ -200,7 +200,7 @@ def acceptance(results, cfg) -> dict[str, Any]:
     return verdict
 
 
-def _cmd(args: argparse.Namespace) -> int:
+def cmd(args: argparse.Namespace) -> int:
     cfg = load_bench_config(args.scenario, instances=args.instances, seed=args.seed)
     out = Path(args.out) if args.out else Path("runs") / f"bench_paths_s{cfg.seed}"
     show = not args.quiet and sys.stderr.isatty()
@@ -241,4 +241,4 @@ def register(subparsers: Any) -> None:
     p.add_argument("--seed", type=int, default=None, help="benchmark seed")
     p.add_argument("--out", metavar="DIR", default=None, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
-    p.set_defaults(func=_cmd)
+    p.set_defaults(func=cmd)
