@@ -34,8 +34,9 @@ from shapely.validation import explain_validity
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.planning.coverage import SweepRule
+from skysurf.registry import Registry, UnknownNameError
 from skysurf.sim.rates import Rates
-from skysurf.world.thermals import Thermal, ThermalSpawnConfig, mature_thermal
+from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
 
 __all__ = [
     "CAMPAIGN_STRATEGIES",
@@ -117,6 +118,15 @@ class RuleError(ValueError):
 
 class _Section(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+def registered_name(registry: Registry, name: str) -> str:
+    """``name`` as ``registry`` spells it; an unknown name fails validation with one line
+    listing the registered names (a ValueError, so that pydantic reports the key)."""
+    try:
+        return registry.canonical(name)
+    except UnknownNameError as exc:
+        raise ValueError(str(exc)) from None
 
 
 # --------------------------------------------------------------------------------------------
@@ -311,9 +321,11 @@ class ThermalsConfig(_Section):
     """[thermals]: the random birth process (paper-notes sec. 1 and 3) and listed thermals.
 
     ``enabled = false`` removes every thermal, random and listed; ``rate_per_km2_h = 0``
-    keeps only the listed ones."""
+    keeps only the listed ones. ``model`` names the updraft shape, a registered thermal
+    model (:data:`skysurf.world.thermals.THERMAL_MODELS`; default Gedeon, the paper's)."""
 
     enabled: Bool = True
+    model: Str = "gedeon"
     rate_per_km2_h: Float = Field(PAPER_THERMAL_RATE_PER_KM2_H, ge=0.0)
     life_min_s: Float = Field(360.0, gt=0.0)
     life_max_s: Float = Field(600.0, gt=0.0)
@@ -323,6 +335,11 @@ class ThermalsConfig(_Section):
     core_max_mps: Float = Field(4.0, gt=0.0)
     min_separation_m: Float = Field(0.0, ge=0.0)
     fixed: tuple[FixedThermal, ...] = ()
+
+    @field_validator("model")
+    @classmethod
+    def _registered_model(cls, name: str) -> str:
+        return registered_name(THERMAL_MODELS, name)
 
     @model_validator(mode="after")
     def _ranges(self) -> ThermalsConfig:

@@ -88,7 +88,7 @@ class FlightLoop:
                     x, y, z = position()
                     if not alt_lo <= z <= alt_hi:  # also false for NaN
                         raise FDMDivergedError(g.name, g.time_s, f"altitude {z:.3g} m")
-                    w = updraft(rows, x, y, tick / hz) if rows else 0.0
+                    w = updraft(rows, x, y, tick / hz, z) if rows else 0.0
                     set_wind(we, wn, w)
                     step(k)
                     self.fdm_steps += k

@@ -38,7 +38,7 @@ from skysurf.sim.recorder import Recorder
 from skysurf.sim.seeds import jsbsim_seed, stream
 from skysurf.world.nofly import NoFlyZones
 from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
-from skysurf.world.thermals import Thermal, ThermalField, spawn_thermals
+from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalField, spawn_thermals
 
 IMPLEMENTED_STRATEGIES = tuple(STRATEGIES)
 _POLARS: dict[tuple[str, float], PolarModel] = {}
@@ -118,7 +118,9 @@ class Mission:
         )
         self.wind_en = (sc.wind.east_mps, sc.wind.north_mps)
         self.thermals = self._thermals(thermal_spawn_config(sc))
-        self.field = ThermalField(self.thermals, self.wind_en)
+        self.field = ThermalField(
+            self.thermals, self.wind_en, THERMAL_MODELS.get(sc.thermals.model)
+        )
         self.targets = self._targets()
         self.target_field = TargetField(self.targets)
         self.zones = NoFlyZones(
@@ -477,7 +479,7 @@ class Mission:
                 gr.thermal_climb_s += dt_s
             if before is SoarState.ENGINE:
                 gr.engine_s += dt_s
-            lift = self.field.updraft_at_mps(s.x_m, s.y_m, t_s)
+            lift = self.field.updraft_at_mps(s.x_m, s.y_m, t_s, s.alt_m)
             rec.telemetry.append(
                 (
                     t_s,
