@@ -20,7 +20,16 @@ def test_baseline_runs_within_budget(short_reference, method, budget):
     assert set(hist["phase"]) == {method}
     assert hist["violation"].notna().all()
     assert r.steps_ok  # the selection only keeps gains that meet the step bounds
-    assert r.train_aggregate <= r.start_train_aggregate + 1e-12
+    # the result is the best episode flown within the step bounds, not the runner's fallback
+    # to the start gains (best_eval -1); the searches beat the start, the defaults are it
+    ok = hist[hist["steps_ok"].astype(bool) & ~hist["diverged"].astype(bool)]
+    assert r.best_eval == int(ok["aggregate"].idxmin()) >= 0
+    assert r.train_aggregate == pytest.approx(hist["aggregate"].iloc[r.best_eval])
+    if method == "default":
+        assert r.best_gains == r.start_gains
+        assert r.train_aggregate == pytest.approx(r.start_train_aggregate)
+    else:
+        assert r.train_aggregate < r.start_train_aggregate
     # REMO's global generators are restored: our process's streams are untouched
     np.testing.assert_array_equal(np.random.get_state()[1], np_before)
     assert torch.equal(torch.random.get_rng_state(), torch_before)

@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+from types import SimpleNamespace
+
+import numpy as np
 import pandas as pd
 import pytest
 
-from skysurf.tuning.dlnt import DLnTConfig
+from skysurf.tuning.dlnt import DLnT, DLnTConfig
+from skysurf.tuning.reference import OBJECTIVES
 from skysurf.tuning.runner import tune
 
 SMALL = DLnTConfig(n_initial=6, buffer_size=8, l_t=4, d_t=4)
@@ -47,9 +51,72 @@ def test_phases_budget_and_screening_log(twice):
     info = a.info
     assert info["learning_phases"] == 2
     assert info["proposed"] >= info["screened_flown"] == 8
-    assert 0 <= info["rejected"] <= info["proposed"] - info["screened_flown"] + 8
+    # each screened slot flies one child: the tries before it were rejected, and the child
+    # itself was too when no try got under reject_p
+    assert info["proposed"] - info["screened_flown"] <= info["rejected"] <= info["proposed"]
     assert info["rejected_share"] == pytest.approx(info["rejected"] / info["proposed"])
-    assert a.train_aggregate <= a.start_train_aggregate
+    # unconstrained and unchecked: the result is the best episode flown, and not the start
+    assert a.best_eval == int(hist["aggregate"].idxmin()) and a.best_eval > 0
+    assert a.train_aggregate == pytest.approx(hist["aggregate"].min())
+    assert a.train_aggregate < a.start_train_aggregate == pytest.approx(hist["aggregate"].iloc[0])
+
+
+class _Bowl:
+    """A tuning problem without a flight: a quadratic bowl over three unit-cube gains, with
+    the problem's budget and its evaluate() signature (what DLnT calls)."""
+
+    def __init__(self, budget: int):
+        self.space = SimpleNamespace(dim=3, start_unit=np.full(3, 0.5))
+        self.budget, self.flown = budget, []
+
+    @property
+    def remaining(self) -> int:
+        return self.budget - len(self.flown)
+
+    def evaluate(self, u, phase=""):
+        u = np.clip(np.asarray(u, dtype=float), 0.0, 1.0)
+        self.flown.append(phase)
+        err = (u - np.array([0.8, 0.3, 0.6])) ** 2
+        return np.array([*err, err.sum(), err[0] + err[1], err[2] + 0.1, 0.01]), 0.0
+
+
+@pytest.mark.parametrize(("p", "tries_per_slot", "rejected_per_slot"), [(0.0, 1, 0), (1.0, 8, 8)])
+def test_the_screen_tries_again_until_a_child_passes(
+    monkeypatch, p, tries_per_slot, rejected_per_slot
+):
+    """A classifier that passes every child: one proposal per screened slot, none rejected;
+    one that rejects every child: max_tries proposals per slot, all rejected, and the slot
+    still flies (the most promising of them)."""
+    assert len(OBJECTIVES) == 7
+    monkeypatch.setattr(DLnT, "p_dominated", lambda self, clf, child, idx: p)
+    problem = _Bowl(22)
+    log = DLnT(problem, 3, SMALL).run()
+    assert problem.flown == ["init"] * 6 + (["local"] * 4 + ["screened"] * 4) * 2
+    assert log.screened_flown == 8
+    assert log.proposed == 8 * tries_per_slot and log.rejected == 8 * rejected_per_slot
+
+
+def test_the_screen_flies_the_child_least_likely_dominated(monkeypatch):
+    """Of the tries of one slot, the child flown is the one the classifier gave the lowest
+    probability of being dominated."""
+    seen, flown = [], []
+    draws = iter(np.random.default_rng(1).uniform(0.6, 1.0, 1000))
+
+    def p_dominated(self, clf, child, idx):
+        seen.append((next(draws), child.copy()))
+        return seen[-1][0]
+
+    def fly(self, parent, child, phase):
+        if phase == "screened":
+            flown.append(child.copy())
+            best = min(seen[-SMALL.max_tries :], key=lambda t: t[0])[1]
+            assert np.array_equal(child, best)
+        self._evaluate(child, phase)
+
+    monkeypatch.setattr(DLnT, "p_dominated", p_dominated)
+    monkeypatch.setattr(DLnT, "_fly", fly)
+    DLnT(_Bowl(22), 3, SMALL).run()
+    assert len(flown) == 8 and len(seen) == 8 * SMALL.max_tries
 
 
 def test_same_seed_same_result_with_the_step_bound_constraint():
