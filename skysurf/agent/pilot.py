@@ -32,6 +32,16 @@ from skysurf.agent.traffic import (
 from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.cooperation.decision import Criterion
+from skysurf.cooperation.strategies import (
+    STRATEGIES,
+    LiftCandidate,
+    LiftContext,
+    LiftSource,
+    MessageKind,
+    RouteRequest,
+    SpeedContext,
+    Strategy,
+)
 from skysurf.fdm.glider import GliderState
 from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
 from skysurf.guidance.centring import CentringLaw, circling_radius_m, turn_radius_m
@@ -70,11 +80,8 @@ class PilotConfig:
 
     thresholds: Thresholds = field(default_factory=Thresholds)
     guidance_hz: int = 10
-    uses_maps: bool = True  # False: the zero-knowledge baseline
-    shares_lift: bool = False  # broadcast lift features (semi-cooperative and up)
-    oracle: bool = False  # handed every live thermal by the sim (the upper bound only)
-    shares_mission: bool = False  # broadcast targets detected and camera footprints
-    managed: bool = False  # the global manager assigns area, task and pattern
+    # what the glider keeps, shares, heads for and how fast it searches
+    strategy: Strategy = field(default_factory=lambda: STRATEGIES["non-cooperative"])
     circle_bank_rad: float = math.radians(30.0)
     climb_airspeed_mps: float = 11.0
     macready_mps: float = 0.5
@@ -277,7 +284,23 @@ class Pilot:
     # ---- the route ---------------------------------------------------------------------
     def _new_route(self, s: GliderState) -> None:
         pos = (s.x_m, s.y_m)
-        if self.task is Task.SWEEP:
+        own = self.cfg.strategy.plan_route(
+            RouteRequest(
+                self.id,
+                s.t_s,
+                self.task,
+                self.area,
+                pos,
+                s.heading_rad,
+                self.swath_m,
+                self.sweep_direction,
+                self._sweep_angle_offset_rad,
+                tuple(self.traffic),
+            )
+        )
+        if own is not None:  # the strategy's coverage geometry (e.g. a formation's lane)
+            pts = [(float(x), float(y)) for x, y in own]
+        elif self.task is Task.SWEEP:
             angle = None
             if self._sweep_angle_offset_rad:
                 angle = sweep_edge_angle(self.area, self.cfg.sweep_rule)
@@ -317,6 +340,11 @@ class Pilot:
             pts = [p for p in pts if not contains_xy(self._zones_keep_out, p[0], p[1])]
         self.route = Route.of(pts)
 
+    @property
+    def netto_mps(self) -> float:
+        """The air mass's vertical speed the vario reads now (positive up; 0 while settling)."""
+        return self._netto_mps
+
     def _inset(self, p: tuple[float, float]) -> tuple[float, float]:
         """A waypoint on or near the RoI's edge moved inside by the inset, so that the turn
         at a lane's end stays inside the RoI (the footprint still covers the edge)."""
@@ -328,7 +356,7 @@ class Pilot:
 
     def _priority(self) -> np.ndarray:
         t = self._t_s
-        if not self.cfg.uses_maps:
+        if not self.cfg.strategy.keeps_maps:
             return np.ones(self.grid.shape)
         return priority_map(
             self.lift_prob.probability(t),
@@ -356,7 +384,7 @@ class Pilot:
         self.resume_state = self._navigation_state()
 
     def _next_task(self, s: GliderState) -> None:
-        if self.cfg.managed:  # the manager decides what comes next (level 3)
+        if self.cfg.strategy.coordinated:  # the manager decides what comes next (level 3)
             self.sub_mission_done = True
             self._new_route(s)  # meanwhile, fly the same sub-mission again
             return
@@ -458,8 +486,10 @@ class Pilot:
                 LateralMode.HEADING,
                 Setpoints(airspeed_mps=hop.airspeed_mps, heading_rad=hop.heading_rad),
             )
-        mc = self.cfg.macready_mps if s.alt_m > self.cfg.thresholds.z_m else 0.0
-        v = self.polar.speed_to_fly_mps(mc, netto_mps=min(self._netto_mps, 0.0))
+        v = self.cfg.strategy.search_airspeed_mps(
+            self.polar,
+            SpeedContext(st, s.alt_m, self._netto_mps, self.cfg.macready_mps, self.cfg.thresholds),
+        )
         return Command(
             FlightMode.GLIDE,
             LateralMode.HEADING,
@@ -658,7 +688,7 @@ class Pilot:
             inside_roi=inside,
             well_inside_roi=well_inside,
             lift_onset=self._lift_onset,
-            near_rejected_lift=self.cfg.uses_maps
+            near_rejected_lift=self.cfg.strategy.keeps_maps
             and self.lift_map.is_rejected_near(s.x_m, s.y_m, s.t_s),
             orbit_complete=orbit_done,
             w_c_mps=self._orbit_w_c(s) if self.state is SoarState.FIRST_TURN else None,
@@ -668,7 +698,7 @@ class Pilot:
             mapped_lift_gain_m=gain,
             at_mapped_lift=at,
             route_done=self.route.done,
-            uses_maps=self.cfg.uses_maps,
+            uses_maps=self.cfg.strategy.lift_source is not LiftSource.NONE,
             crowded=is_crowded,
             must_yield=yields,
             zone_near=self._zone_near(s),
@@ -711,7 +741,7 @@ class Pilot:
 
     def set_truth(self, thermals: tuple) -> None:
         """Oracle only: every live thermal as (x_m, y_m, radius_m, strength_mps, remaining_s)."""
-        if not self.cfg.oracle:
+        if self.cfg.strategy.lift_source is not LiftSource.TRUTH:
             raise RuntimeError("only the oracle strategy may be handed the truth")
         self._truth = thermals
 
@@ -719,13 +749,12 @@ class Pilot:
         """The oracle's go-to target: the live thermal with the best climb that it can reach
         while it lives (within Delta_map), kept in the lift map so guidance can fly to it."""
         th = self.cfg.thresholds
-        v = self.polar.best_glide_mps
+        accepts = self.cfg.strategy.accepts_lift
+        ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th)
         best, best_d, best_w = None, None, -1.0
         for x, y, radius, strength, remaining in self._truth:
             d = distance_m((s.x_m, s.y_m), (x, y))
-            if d > th.delta_map_m or strength < th.w_c_min_mps + 0.5:
-                continue
-            if remaining < d / v + 120.0:
+            if not accepts(LiftCandidate(x, y, radius, d, strength, remaining), ctx):
                 continue
             if self._lift_blocked(x, y, radius, s.alt_m):
                 continue
@@ -743,9 +772,10 @@ class Pilot:
 
     def _mapped_lift(self, s: GliderState) -> tuple[float | None, bool]:
         """Nearest mapped lift meeting the go-to criteria (distance, not entered recently)."""
-        if self.cfg.oracle:
+        source = self.cfg.strategy.lift_source
+        if source is LiftSource.TRUTH:
             return self._oracle_lift(s)
-        if not self.cfg.uses_maps:
+        if source is LiftSource.NONE:
             return None, False
         th = self.cfg.thresholds
         self._lift_taken_by = None
@@ -763,18 +793,23 @@ class Pilot:
         cands = [
             c for c in cands if not self._lift_blocked(c[0].x_m, c[0].y_m, c[0].radius_m, s.alt_m)
         ]
-        if cands and s.alt_m > th.z_m:  # not needed: only lift expected to be worth a climb
-            cands = [
-                c
-                for c in cands
-                if self.lift_map.expected_strength_mps(c[0], s.t_s) >= th.w_c_min_mps
-            ]
+        if cands:  # the strategy's go / no-go rule
+            accepts = self.cfg.strategy.accepts_lift
+            ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th)
+            cands = [c for c in cands if accepts(self._lift_candidate(c, s.t_s), ctx)]
         if not cands:
             return None, False
         weigh = len(cands) > 1
         f, d, _w = cands[self._choose_lift(cands, s.t_s)] if weigh else cands[0]
         self._target_feature = f.id
         return d, d <= th.arrive_m
+
+    def _lift_candidate(self, cand, t_s: float) -> LiftCandidate:
+        """A lift map query's answer (feature, distance, weight) as the go / no-go rule's."""
+        f, d, _w = cand
+        return LiftCandidate(
+            f.x_m, f.y_m, f.radius_m, d, self.lift_map.expected_strength_mps(f, t_s)
+        )
 
     def _lift_blocked(self, x_m: float, y_m: float, radius_m: float, alt_m: float) -> bool:
         """A lift no glider should head for: it cannot be circled clear of the zones, or
@@ -815,11 +850,11 @@ class Pilot:
             fid = self.lift_map.add(
                 x, y, w_c if w_c is not None else 0.0, self._core_radius_m, s.t_s
             )
-            if self.cfg.uses_maps:
+            if self.cfg.strategy.keeps_maps:
                 self.lift_prob.record_lift(x, y, s.t_s)
             if (
                 fid is not None
-                and self.cfg.shares_lift
+                and MessageKind.LIFT in self.cfg.strategy.shares
                 and to
                 in (
                     SoarState.EXPLOIT,
@@ -847,7 +882,7 @@ class Pilot:
                 if fid is not None:
                     self.lift_map.mark_entered(fid, s.t_s)
             self._target_feature = fid
-            if fid is not None and self.cfg.shares_lift:
+            if fid is not None and MessageKind.LIFT in self.cfg.strategy.shares:
                 self.outbox.append(fid)  # the climb's measured strength
         fid = self._target_feature
         searched = self.state is SoarState.SEARCHING_ORBIT and fid is not None
@@ -926,7 +961,7 @@ class Pilot:
 
     def receive_lift(self, feature, t_s: float, sender: int) -> None:
         """A lift feature another glider shared (merged into this glider's own map)."""
-        if self.cfg.uses_maps:
+        if self.cfg.strategy.keeps_maps:
             self.lift_map.add_feature(feature, t_s, sender=str(sender))
             self.lift_prob.record_lift(feature.x_m, feature.y_m, t_s)
 
@@ -937,14 +972,14 @@ class Pilot:
         update and at most tau_t since it was first detected (a new target always does)."""
         self.mission_map.record_footprint(s.x_m, s.y_m, camera.radius_m, s.t_s)
         t = s.t_s
-        if self.cfg.shares_mission:
+        if MessageKind.FOOTPRINT in self.cfg.strategy.shares:
             self.mission_outbox.append(("fp", s.x_m, s.y_m, camera.radius_m, t))
         for tid, (x, y) in zip(camera.target_ids, camera.positions, strict=True):
             first, last = self._target_times.get(tid, (None, None))
             if first is None:
                 self._target_times[tid] = (t, t)
                 self.mission_map.record_detection(tid, x, y, t, 1.0)
-                if self.cfg.shares_mission:
+                if MessageKind.TARGET in self.cfg.strategy.shares:
                     self.mission_outbox.append(("det", tid, x, y, t))
             elif t - last >= self.cfg.delta_t_s and t - first <= self.cfg.tau_t_s:
                 self._target_times[tid] = (first, t)

@@ -81,24 +81,18 @@ ORACLE = "oracle"
 CONSTRAINT_KEYS = ("network_connected_frac", "fov_overlap_frac", "min_separation_m")
 """Constraint figures of summary.json["constraints"] that the report plots."""
 
-# One fixed colour per strategy, the same in every campaign figure.
-_STRATEGY_COLOURS = {
-    "proposed-rho1": "#1f77b4",
-    "proposed-rho0": "#17becf",
-    "semi-cooperative": "#2ca02c",
-    "non-cooperative": "#ff7f0e",
-    "zero-knowledge": "#9467bd",
-    ORACLE: "#d0d0d0",
-}
 _OTHER_COLOURS = ("#8c564b", "#e377c2", "#bcbd22", "#7f7f7f")
 _GROUP_WIDTH = 0.8  # share of a fleet group's unit width filled by its boxes
 
 
 def strategy_colour(name: str, others: Sequence[str] = ()) -> str:
-    """The box colour of a strategy (names outside the known ones cycle a spare palette)."""
-    if name in _STRATEGY_COLOURS:
-        return _STRATEGY_COLOURS[name]
-    extra = [s for s in others if s not in _STRATEGY_COLOURS]
+    """The box colour of a strategy: its registered colour (one per strategy, the same in
+    every figure); names no longer registered cycle a spare palette."""
+    from skysurf.cooperation.strategies import STRATEGIES
+
+    if name in STRATEGIES:
+        return STRATEGIES[name].colour
+    extra = [s for s in others if s not in STRATEGIES]
     k = extra.index(name) if name in extra else 0
     return _OTHER_COLOURS[k % len(_OTHER_COLOURS)]
 
@@ -425,7 +419,7 @@ def _spread(k: int, half_width: float) -> np.ndarray:
 
 def _box_style(strategy: str, strategies: Sequence[str]) -> dict:
     if strategy == ORACLE:
-        return {"facecolor": _STRATEGY_COLOURS[ORACLE], "edgecolor": "0.2", "hatch": "///"}
+        return {"facecolor": strategy_colour(ORACLE), "edgecolor": "0.2", "hatch": "///"}
     return {"facecolor": strategy_colour(strategy, strategies), "edgecolor": "0.15"}
 
 

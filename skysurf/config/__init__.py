@@ -10,22 +10,16 @@ from skysurf.config.loader import (
     scenario_with,
 )
 from skysurf.config.scenario import (
-    CAMPAIGN_STRATEGIES,
-    STRATEGIES,
     Scenario,
     StartSpec,
-    Strategy,
     fixed_thermals,
     glider_starts,
     thermal_spawn_config,
 )
 
 __all__ = [
-    "CAMPAIGN_STRATEGIES",
-    "STRATEGIES",
     "Scenario",
     "StartSpec",
-    "Strategy",
     "bundled_scenarios_dir",
     "default_scenario",
     "dump_scenario",

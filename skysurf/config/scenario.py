@@ -17,7 +17,7 @@ exact key.
 from __future__ import annotations
 
 import math
-from typing import Annotated, Literal, get_args
+from typing import Annotated, Literal
 
 from pydantic import (
     AllowInfNan,
@@ -31,6 +31,7 @@ from pydantic import (
 from shapely.geometry import LineString, Point, Polygon
 from shapely.validation import explain_validity
 
+from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.planning.coverage import SweepRule
@@ -39,8 +40,6 @@ from skysurf.sim.rates import Rates
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
 
 __all__ = [
-    "CAMPAIGN_STRATEGIES",
-    "STRATEGIES",
     "AircraftConfig",
     "FaultSpec",
     "FixedTarget",
@@ -54,7 +53,6 @@ __all__ = [
     "Scenario",
     "SoaringConfig",
     "StartSpec",
-    "Strategy",
     "TargetsConfig",
     "ThermalsConfig",
     "TuningConfig",
@@ -72,26 +70,6 @@ Int = Annotated[int, Strict()]
 Bool = Annotated[bool, Strict()]
 Str = Annotated[str, Strict()]
 
-Strategy = Literal[
-    "proposed-rho1",
-    "proposed",
-    "proposed-rho0",
-    "semi-cooperative",
-    "non-cooperative",
-    "zero-knowledge",
-    "oracle",
-]
-STRATEGIES: tuple[str, ...] = get_args(Strategy)
-"""Every accepted strategy name (``proposed`` is an alias of ``proposed-rho1``)."""
-CAMPAIGN_STRATEGIES: tuple[str, ...] = (
-    "proposed-rho1",
-    "proposed-rho0",
-    "semi-cooperative",
-    "non-cooperative",
-    "zero-knowledge",
-)
-"""What ``--strategies all`` means (DESIGN.md): the five, without the alias and the oracle."""
-_STRATEGY_ALIASES = {"proposed": "proposed-rho1"}
 
 # The paper's world (paper-notes sec. 1): 598 thermals with lives of 6-10 min and 1790 targets
 # with lives of 6-30 min over 6 h in 36 km2. With a pre-warmed (stationary) birth process the
@@ -501,7 +479,8 @@ class Scenario(_Section):
     description: Str = ""
     seed: Int = Field(1, ge=0)
     duration_h: Float = Field(6.0, gt=0.0)
-    strategy: Strategy = "non-cooperative"
+    # a name in skysurf.cooperation.strategies.STRATEGIES (plug-ins included)
+    strategy: Str = "non-cooperative"
     region: RegionConfig = RegionConfig()
     aircraft: AircraftConfig = AircraftConfig()
     rates: RatesConfig = RatesConfig()
@@ -519,7 +498,10 @@ class Scenario(_Section):
     @field_validator("strategy")
     @classmethod
     def _canonical_strategy(cls, name: str) -> str:
-        return _STRATEGY_ALIASES.get(name, name)
+        try:
+            return STRATEGIES.canonical(name)  # "proposed" is an alias of "proposed-rho1"
+        except UnknownNameError as exc:
+            raise ValueError(str(exc)) from None
 
     @model_validator(mode="after")
     def _cross_section(self) -> Scenario:

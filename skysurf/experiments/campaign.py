@@ -110,22 +110,23 @@ def parse_fleet(text: str | int | Sequence[int]) -> tuple[int, ...]:
 
 
 def parse_strategies(text: str | Sequence[str]) -> tuple[str, ...]:
-    """Strategy names from "all" (the five of CAMPAIGN_STRATEGIES) or "A,B" ("all" may be
-    mixed in: "all,oracle"); the alias ``proposed`` becomes ``proposed-rho1``; repeats are
-    dropped, the order is kept. Unknown names raise ValueError listing the known ones."""
-    from skysurf.config.scenario import _STRATEGY_ALIASES, CAMPAIGN_STRATEGIES, STRATEGIES
+    """Strategy names from "all" (the registered strategies flown in campaigns, in
+    registration order: the paper's five) or "A,B" ("all" may be mixed in: "all,oracle");
+    an alias such as ``proposed`` becomes its name (``proposed-rho1``); repeats are dropped,
+    the order is kept. Unknown names raise ValueError listing the registered ones."""
+    from skysurf.cooperation.strategies import STRATEGIES, campaign_strategies
 
     items = [p.strip() for p in text.split(",")] if isinstance(text, str) else list(text)
     out: list[str] = []
     for item in items:
         if not item:
             raise ValueError(f"strategies: empty item in {text!r} (expected 'all' or 'A,B')")
-        names = CAMPAIGN_STRATEGIES if item == "all" else (item,)
+        names = campaign_strategies() if item == "all" else (item,)
         for name in names:
             if name not in STRATEGIES:
-                known = ", ".join(["all", *STRATEGIES])
-                raise ValueError(f"strategies: unknown strategy {name!r} (known: {known})")
-            name = _STRATEGY_ALIASES.get(name, name)
+                known = ", ".join(["all", *STRATEGIES.names()])
+                raise ValueError(f"strategies: unknown strategy {name!r}; registered: {known}")
+            name = STRATEGIES.canonical(name)
             if name not in out:
                 out.append(name)
     return tuple(out)

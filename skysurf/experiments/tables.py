@@ -2,8 +2,8 @@
 
 Each table is a long DataFrame with one row per (strategy, fleet size) and numeric columns
 (``<figure>_mean``, ``_min``, ``_max``), written as CSV; the Markdown version is laid out
-as in the paper: fleet sizes down, strategies across (the five of CAMPAIGN_STRATEGIES in
-their order, then the oracle beside them, then any other), one sub-table per figure.
+as in the paper: fleet sizes down, strategies across (in the registry's order: the paper's
+five, the oracle beside them, then plug-ins), one sub-table per figure.
 Failed runs (status "error") are left out of every figure; ``n_runs`` counts those used.
 
 - flight_time: thermal-climb and motor minutes per glider, mean (min-max) over gliders and
@@ -47,11 +47,11 @@ def load_campaign(campaign_dir: str | Path) -> tuple[pd.DataFrame, pd.DataFrame]
 
 
 def strategy_order(names) -> list[str]:
-    """The campaign strategies in their canonical order, the oracle beside them, then the
-    others alphabetically."""
-    from skysurf.config.scenario import CAMPAIGN_STRATEGIES
+    """The strategies in their registration order (the paper's five, the oracle, then
+    plug-ins), then any unregistered ones alphabetically."""
+    from skysurf.cooperation.strategies import STRATEGIES
 
-    canon = [*CAMPAIGN_STRATEGIES, "oracle"]
+    canon = list(STRATEGIES.names())
     present = list(dict.fromkeys(names))
     return [s for s in canon if s in present] + sorted(s for s in present if s not in canon)
 

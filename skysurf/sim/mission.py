@@ -24,8 +24,8 @@ from skysurf.agent.states import SOARING, SoarState
 from skysurf.agent.traffic import StackingRules
 from skysurf.autopilot.autopilot import Autopilot
 from skysurf.cooperation.manager import LEVEL1_REPERTOIRE
-from skysurf.cooperation.strategies import STRATEGIES
-from skysurf.errors import FDMDivergedError, InputError
+from skysurf.cooperation.strategies import STRATEGIES, Coverage, LiftSource, MessageKind
+from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
@@ -40,7 +40,6 @@ from skysurf.world.nofly import NoFlyZones
 from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalField, spawn_thermals
 
-IMPLEMENTED_STRATEGIES = tuple(STRATEGIES)
 _POLARS: dict[tuple[str, float], PolarModel] = {}
 
 
@@ -101,14 +100,7 @@ class Mission:
 
         self.scenario = sc = scenario
         self.path = Path(scenario_path) if scenario_path else Path("scenario.toml")
-        if sc.strategy not in IMPLEMENTED_STRATEGIES:
-            raise InputError(
-                self.path,
-                f"strategy '{sc.strategy}' is not available yet (it comes with cooperation); "
-                f"available: {', '.join(IMPLEMENTED_STRATEGIES)}",
-                key="strategy",
-            )
-        self.strategy = STRATEGIES[sc.strategy]
+        self.strategy = STRATEGIES.get(sc.strategy, where=f"{self.path}: strategy")
         r = sc.rates
         self.rates = Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz)
         self.duration_s = sc.duration_s
@@ -143,7 +135,7 @@ class Mission:
         fov = sc.aircraft.camera_fov_deg or self.runs[0].glider.metadata.camera.fov_deg
         self.camera = Camera(fov)
         self.recorder = Recorder()
-        self.manager = _Manager(self) if self.strategy.manager else None
+        self.manager = _Manager(self) if self.strategy.coordinated else None
         # pairs inside R_safe now: (closest distance, its time)
         self._close: dict[tuple[int, int], tuple[float, float]] = {}
         self._zone_union = self.zones.union if len(self.zones) else None
@@ -237,11 +229,7 @@ class Mission:
         cfg = PilotConfig(
             thresholds=th,
             guidance_hz=self.rates.guidance_hz,
-            uses_maps=self.strategy.uses_maps,
-            shares_lift=self.strategy.shares_lift,
-            oracle=self.strategy.reads_truth,
-            shares_mission=self.strategy.shares_mission,
-            managed=self.strategy.manager,
+            strategy=self.strategy,
             c_max_s=so.c_max_s,
             lift_threshold_mps=so.lift_threshold_mps,
             lift_window_s=so.lift_window_s,
@@ -288,7 +276,7 @@ class Mission:
         """An unmanaged glider's first coverage pattern, drawn from its own stream out of the
         manager's level-1 repertoire (None: the manager assigns, or the scenario asks for the
         edge-sweep stress set-up)."""
-        if self.strategy.manager or self.scenario.gliders.unmanaged_patterns == "edge_sweep":
+        if self.strategy.coordinated or self.scenario.gliders.unmanaged_patterns == "edge_sweep":
             return None
         return independent_pattern(self.scenario.seed, name)
 
@@ -445,7 +433,7 @@ class Mission:
 
     def _decide_all(self, t_s: float, dt_s: float) -> None:
         rec = self.recorder
-        if self.strategy.reads_truth:
+        if self.strategy.lift_source is LiftSource.TRUTH:
             truth = self._truth(t_s)
             for gr in self.runs:
                 if gr.status == "ok":
@@ -498,7 +486,7 @@ class Mission:
                     s.battery_used_wh,
                     s.battery_soc,
                     True,
-                    pilot._netto_mps,
+                    pilot.netto_mps,
                     lift,
                     cam.radius_m,
                 )
@@ -542,12 +530,12 @@ class Mission:
             gr.pilot.receive_traffic(
                 [reports[j] for j in range(len(live)) if j != i and labels[j] == labels[i]]
             )
-            if self.strategy.shares_lift:
+            if MessageKind.LIFT in self.strategy.shares:
                 for feature in gr.pilot.take_outbox():
                     for other in peers:
                         other.pilot.receive_lift(feature, t_s, gr.index + 1)
                         c["messages"] += 1
-            if self.strategy.shares_mission:
+            if self.strategy.shares & {MessageKind.TARGET, MessageKind.FOOTPRINT}:
                 items = gr.pilot.take_mission_outbox()
                 for other in peers:
                     other.pilot.receive_mission(items, gr.index + 1)
@@ -664,7 +652,7 @@ class Mission:
             "status": "degraded" if {"diverged", "lost"} & set(statuses) else "ok",
             "scenario": self.scenario.name,
             "strategy": self.scenario.strategy,
-            "reads_truth": self.strategy.reads_truth,
+            "reads_truth": self.strategy.lift_source is LiftSource.TRUTH,
             "seed": self.scenario.seed,
             "n_gliders": len(self.runs),
             "duration_s": self.duration_s,
@@ -700,7 +688,7 @@ class _Manager:
 
         self.m = mission
         self.mgr = mgr
-        self.rho = 1 if mission.strategy.divides_area else 0
+        self.rho = 1 if mission.strategy.coverage is Coverage.DIVIDED_AREA else 0
         self.leader: int | None = None
         self.soaring: set[int] = set()
         self.started: list[int] = []

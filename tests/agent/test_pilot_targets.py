@@ -2,15 +2,19 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 import numpy as np
 import pytest
 from shapely.geometry import box
 
 from skysurf.agent.pilot import Pilot, PilotConfig
+from skysurf.cooperation.strategies import MISSION_KINDS, STRATEGIES
 from skysurf.fdm.glider import GliderState
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.sensors.camera import CameraObservation
 
+SHARES_MISSION = replace(STRATEGIES["non-cooperative"], shares=MISSION_KINDS)
 POLAR = PolarModel((7.0, 8.0, 10.0, 12.0), (0.48, 0.50, 0.68, 1.05), 6.8)
 
 
@@ -38,8 +42,8 @@ def test_target_updates_follow_delta_t_and_tau_t():
 
 def test_shared_mission_updates_merge_into_another_pilots_map():
     region = box(0, 0, 2000, 2000)
-    a = Pilot(1, PilotConfig(shares_mission=True), POLAR, region, np.random.default_rng(0))
-    b = Pilot(2, PilotConfig(shares_mission=True), POLAR, region, np.random.default_rng(1))
+    a = Pilot(1, PilotConfig(strategy=SHARES_MISSION), POLAR, region, np.random.default_rng(0))
+    b = Pilot(2, PilotConfig(strategy=SHARES_MISSION), POLAR, region, np.random.default_rng(1))
     cam = CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),))
     a._sense_targets(state(5.0), cam)
     items = a.take_mission_outbox()
@@ -123,7 +127,11 @@ def test_no_lift_is_headed_for_that_could_not_be_circled_clear_of_a_zone():
     region = box(0, 0, 3000, 3000)
     t = 500.0
     oracle = Pilot(
-        1, PilotConfig(oracle=True, no_fly=(zone,)), POLAR, region, np.random.default_rng(0)
+        1,
+        PilotConfig(strategy=STRATEGIES["oracle"], no_fly=(zone,)),
+        POLAR,
+        region,
+        np.random.default_rng(0),
     )
     oracle.set_truth(((900.0, 500.0, 80.0, 3.5, 500.0), (500.0, 1300.0, 80.0, 2.0, 500.0)))
     d, _ = oracle._mapped_lift(_low(t))
@@ -164,7 +172,13 @@ def test_the_oracle_leaves_a_thermal_to_a_glider_circling_there_at_its_height():
     going there and being told there was no room, 10 m from the other glider)."""
     from skysurf.agent.traffic import TrafficReport
 
-    p = Pilot(1, PilotConfig(oracle=True), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
+    p = Pilot(
+        1,
+        PilotConfig(strategy=STRATEGIES["oracle"]),
+        POLAR,
+        box(0, 0, 3000, 3000),
+        np.random.default_rng(0),
+    )
     t = 500.0
     p.set_truth(((900.0, 500.0, 80.0, 3.5, 500.0), (500.0, 1300.0, 80.0, 2.0, 500.0)))
     p._mapped_lift(_low(t))

@@ -10,7 +10,6 @@ from pathlib import Path
 import pytest
 
 from skysurf.config import (
-    CAMPAIGN_STRATEGIES,
     Scenario,
     bundled_scenarios_dir,
     default_scenario,
@@ -24,6 +23,7 @@ from skysurf.config import (
     thermal_spawn_config,
 )
 from skysurf.config.scenario import heading_vector
+from skysurf.cooperation.strategies import campaign_strategies
 from skysurf.errors import InputError
 from skysurf.fdm.airframe import AirframeMetadata, bundled_aircraft_dir
 from skysurf.world.thermals import ThermalSpawnConfig
@@ -191,7 +191,7 @@ def test_listed_starts_fill_in_altitude_and_use_the_first_count():
 def test_strategy_alias_and_rates():
     s = Scenario.model_validate({"name": "x", "strategy": "proposed"})
     assert s.strategy == "proposed-rho1"
-    assert "proposed" not in CAMPAIGN_STRATEGIES
+    assert "proposed" not in campaign_strategies()
     rates = s.rates.as_rates()
     assert (rates.fdm_hz, rates.wind_hz, rates.guidance_hz, rates.decision_hz) == (120, 30, 10, 1)
 

@@ -98,9 +98,16 @@ def test_parse_fleet_errors(text, match):
 
 
 def test_parse_strategies():
-    from skysurf.config.scenario import CAMPAIGN_STRATEGIES
+    from skysurf.cooperation.strategies import campaign_strategies
 
-    assert parse_strategies("all") == CAMPAIGN_STRATEGIES
+    assert parse_strategies("all") == campaign_strategies()
+    assert campaign_strategies() == (
+        "proposed-rho1",
+        "proposed-rho0",
+        "semi-cooperative",
+        "non-cooperative",
+        "zero-knowledge",
+    )
     assert parse_strategies("zero-knowledge,non-cooperative") == STRATEGIES[::-1]
     assert parse_strategies("proposed,proposed-rho1") == ("proposed-rho1",)
     assert parse_strategies("all,oracle")[-1] == "oracle"

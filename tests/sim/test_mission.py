@@ -216,7 +216,7 @@ def test_run_folder_contract(tmp_path):
 def test_zero_knowledge_keeps_no_lift_map():
     m = Mission(_quick(seed=5, strategy="zero-knowledge"))
     m.run()
-    assert all(not gr.pilot.cfg.uses_maps for gr in m.runs)
+    assert all(not gr.pilot.cfg.strategy.keeps_maps for gr in m.runs)
 
 
 def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
@@ -316,9 +316,11 @@ def test_mission_sharing_delivers_detections_within_radio_range():
     from dataclasses import replace
 
     m = Mission(scenario_with(load_scenario(SCEN / "quick.toml"), duration_h=0.25, seed=3))
-    m.strategy = replace(m.strategy, shares_mission=True)
+    from skysurf.cooperation.strategies import MISSION_KINDS
+
+    m.strategy = replace(m.strategy, shares=m.strategy.shares | MISSION_KINDS)
     for gr in m.runs:
-        gr.pilot.cfg = replace(gr.pilot.cfg, shares_mission=True)
+        gr.pilot.cfg = replace(gr.pilot.cfg, strategy=m.strategy)
     r = m.run()
     det = r.frames["detections"]
     own = {g: set(det[det.glider_id == g].target_id) for g in (1, 2)}
