@@ -305,7 +305,11 @@ BAD_CASES = {
         "gliders.count",
         "less than or equal to 6",
     ),
-    "unknown strategy": ('name = "x"\nstrategy = "greedy"\n', "strategy", "got 'greedy'"),
+    "unknown strategy": (
+        'name = "x"\nstrategy = "greedy"\n',
+        "strategy",
+        "unknown strategy 'greedy'; registered: proposed-rho1,",
+    ),
     "negative seed": ('name = "x"\nseed = -1\n', "seed", "greater than or equal to 0"),
     "life_min above life_max": (
         'name = "x"\n[thermals]\nlife_min_s = 700\n',
