@@ -498,10 +498,7 @@ class Scenario(_Section):
     @field_validator("strategy")
     @classmethod
     def _canonical_strategy(cls, name: str) -> str:
-        try:
-            return STRATEGIES.canonical(name)  # "proposed" is an alias of "proposed-rho1"
-        except UnknownNameError as exc:
-            raise ValueError(str(exc)) from None
+        return registered_name(STRATEGIES, name)  # "proposed" is an alias of "proposed-rho1"
 
     @model_validator(mode="after")
     def _cross_section(self) -> Scenario:
