@@ -93,7 +93,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     from skysurf.planning.bench.figure import plot_paths
     from skysurf.planning.bench.instances import make_instance
     from skysurf.planning.bench.metrics import summarise
-    from skysurf.planning.bench.ompl_planners import ANYTIME
+    from skysurf.planning.bench.planners import anytime_planners
     from skysurf.planning.bench.runner import run_instance
     from skysurf.planning.bench.table import atomic_write, markdown_table, write_csv
     from skysurf.world.nofly import random_irregular_zones
@@ -128,7 +128,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     if bar is not None:
         bar.close()
     wall_s = time.perf_counter() - started
-    summary = summarise(results, cfg.planners, ANYTIME)
+    summary = summarise(results, cfg.planners, anytime_planners())
     write_csv(out / "results.csv", [r.row() for r in results])
     write_csv(out / "table.csv", [s.row() for s in summary])
     atomic_write(out / "table.md", markdown_table(summary, cfg, cfg.instances, results))
@@ -201,7 +201,12 @@ def acceptance(results, cfg) -> dict[str, Any]:
 
 
 def cmd(args: argparse.Namespace) -> int:
-    cfg = load_bench_config(args.scenario, instances=args.instances, seed=args.seed)
+    planners = None
+    if args.planners is not None:
+        planners = tuple(n.strip() for n in args.planners.split(",") if n.strip())
+    cfg = load_bench_config(
+        args.scenario, instances=args.instances, seed=args.seed, planners=planners
+    )
     out = Path(args.out) if args.out else Path("runs") / f"bench_paths_s{cfg.seed}"
     show = not args.quiet and sys.stderr.isatty()
     doc = run_bench_paths(cfg, out, show_progress=show)
@@ -239,6 +244,12 @@ def register(subparsers: Any) -> None:
     p.add_argument("scenario", help="scenario TOML file with a [bench_paths] section")
     p.add_argument("--instances", type=int, default=None, help="number of seeded instances")
     p.add_argument("--seed", type=int, default=None, help="benchmark seed")
+    p.add_argument(
+        "--planners",
+        metavar="LIST",
+        default=None,
+        help="comma-separated registered planners (default: the section's, else all)",
+    )
     p.add_argument("--out", metavar="DIR", default=None, help="output folder")
     p.add_argument("--quiet", action="store_true", help="no progress bar")
     p.set_defaults(func=cmd)

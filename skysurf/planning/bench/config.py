@@ -10,26 +10,17 @@ from __future__ import annotations
 
 import math
 
-from pydantic import BaseModel, ConfigDict, Field, model_validator
+from pydantic import BaseModel, ConfigDict, Field, field_validator, model_validator
 
-__all__ = ["ALL_PLANNERS", "BenchPathsConfig", "HeuristicsConfig", "HwHBenchConfig"]
+__all__ = ["BenchPathsConfig", "HeuristicsConfig", "HwHBenchConfig", "registered_planners"]
 
-ALL_PLANNERS = (
-    "HwH",
-    "HwH_local",
-    "RRT",
-    "RRTConnect",
-    "RRTstar",
-    "InformedRRTstar",
-    "BITstar",
-    "LazyRRT",
-    "ExtendedRRT",
-    "NSGA3",
-    "MOEAD",
-    "RVEA",
-    "MOPSO_CD",
-)
-"""Planner names the benchmark knows, in table order."""
+
+def registered_planners() -> tuple[str, ...]:
+    """Every registered benchmark planner, in table order (the default ``planners``)."""
+    from skysurf.planning.bench.planners import PLANNERS
+
+    return PLANNERS.names()
+
 
 _Box = tuple[float, float, float, float]  # x_min, y_min, x_max, y_max
 
@@ -94,10 +85,23 @@ class BenchPathsConfig(_Section):
     zone_margin_m: float = Field(30.0, ge=0.0)  # every planner keeps this from zone edges
     budget_s: float = Field(1.0, gt=0.0)  # per glider, for every anytime planner
     repair_rounds: int = Field(3, ge=0)  # OMPL: replans after a timed conflict
-    planners: tuple[str, ...] = ALL_PLANNERS
+    planners: tuple[str, ...] = Field(default_factory=registered_planners)  # table order
     figure_instance: int = Field(0, ge=0)  # the instance drawn (the last one if fewer)
     hwh: HwHBenchConfig = HwHBenchConfig()
     heuristics: HeuristicsConfig = HeuristicsConfig()
+
+    @field_validator("planners")
+    @classmethod
+    def _registered(cls, names: tuple[str, ...]) -> tuple[str, ...]:
+        from skysurf.planning.bench.planners import PLANNERS
+        from skysurf.registry import UnknownNameError
+
+        if not names:
+            raise ValueError("planners must name at least one planner")
+        try:
+            return tuple(PLANNERS.canonical(n) for n in names)
+        except UnknownNameError as exc:  # pydantic reports ValueErrors with their key
+            raise ValueError(str(exc)) from None
 
     @model_validator(mode="after")
     def _rules(self) -> BenchPathsConfig:
@@ -114,11 +118,6 @@ class BenchPathsConfig(_Section):
                 f"takeoff_zones_m lists {len(self.takeoff_zones_m)} zones for "
                 f"{self.gliders} gliders (one each)"
             )
-        unknown = [p for p in self.planners if p not in ALL_PLANNERS]
-        if unknown:
-            raise ValueError(f"unknown planner {unknown[0]!r}; known: {', '.join(ALL_PLANNERS)}")
-        if not self.planners:
-            raise ValueError("planners must name at least one planner")
         return self
 
     @property

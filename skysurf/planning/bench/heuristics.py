@@ -13,9 +13,9 @@ shortest. Seeded through pymoo's ``seed``; runs a fixed number of generations (d
 
 from __future__ import annotations
 
+import dataclasses
 import math
 import time
-from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,9 +23,10 @@ from numpy.typing import NDArray
 
 from skysurf.planning.bench.config import HeuristicsConfig
 from skysurf.planning.bench.metrics import cut_at_region, violation_lengths
+from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
 from skysurf.planning.hwh import TimedPath
 
-__all__ = ["HEURISTICS", "HeuristicOutcome", "plan_heuristic"]
+__all__ = ["HEURISTICS", "HEURISTIC_PLANNERS", "HeuristicOutcome", "HeuristicPlanner"]
 
 HEURISTICS = ("NSGA3", "MOEAD", "RVEA", "MOPSO_CD")
 _SAMPLE_M = 10.0  # spacing of the safety objective's samples
@@ -56,28 +57,19 @@ def _decode(
     return np.vstack([start, wp, goal])
 
 
-def plan_heuristic(
-    name: str,
-    start_xy: NDArray[np.float64],
-    goal_xy: NDArray[np.float64],
-    goal_radius_m: float,
-    region_m: tuple[float, float, float, float],
-    zones: object,
-    margin_m: float,
-    others: Sequence[TimedPath],
-    r_safe_m: float,
-    speed_mps: float,
-    alt_m: float,
-    hcfg: HeuristicsConfig,
-    seed: int,
+def _optimise(
+    name: str, problem: PlanProblem, hcfg: HeuristicsConfig, seed: int
 ) -> HeuristicOutcome:
     """Plan one glider's path with the named pymoo algorithm (see :data:`HEURISTICS`)."""
     from pymoo.core.problem import Problem
     from pymoo.optimize import minimize
     from pymoo.util.ref_dirs import get_reference_directions
 
-    start = np.asarray(start_xy, dtype=float)
-    goal = np.asarray(goal_xy, dtype=float)
+    start = np.asarray(problem.start_xy_m, dtype=float)
+    goal = np.asarray(problem.goal_xy_m, dtype=float)
+    region_m, goal_radius_m, alt_m = problem.region_m, problem.goal_radius_m, problem.alt_m
+    zones, margin_m, others = problem.zones, problem.zone_margin_m, problem.others
+    r_safe_m, speed_mps = problem.r_safe_m, problem.airspeed_mps
 
     def objectives(x: NDArray[np.float64]) -> tuple[float, float]:
         xy, _ = cut_at_region(_decode(x, start, goal, region_m), goal, goal_radius_m)
@@ -130,3 +122,28 @@ def plan_heuristic(
     if not math.isfinite(fs[i, 0]):
         return HeuristicOutcome(np.zeros((0, 2)), False, plan_s)
     return HeuristicOutcome(xy, reached, plan_s)
+
+
+@dataclass(frozen=True)
+class HeuristicPlanner:
+    """A pymoo heuristic as a benchmark planner: it carries the separation to the earlier
+    gliders in its safety objective and runs a fixed number of generations (no budget)."""
+
+    name: str
+    settings: HeuristicsConfig = dataclasses.field(default_factory=HeuristicsConfig)
+
+    native_separation = True
+    fresh_process = False
+    anytime = False
+
+    def configured(self, cfg) -> HeuristicPlanner:
+        return dataclasses.replace(self, settings=cfg.heuristics)
+
+    def plan(self, problem: PlanProblem, budget_s: float, seed: int) -> PlanOutcome:
+        out = _optimise(self.name, problem, self.settings, seed)
+        return PlanOutcome.from_xy(
+            out.xy, problem.alt_m, out.solved, out.solved, out.plan_s, first_s=out.plan_s
+        )
+
+
+HEURISTIC_PLANNERS = tuple(HeuristicPlanner(n) for n in HEURISTICS)

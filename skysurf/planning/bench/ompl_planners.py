@@ -27,12 +27,16 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
+from skysurf.planning.bench.metrics import cut_at_region
+from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+
 __all__ = [
     "ANYTIME",
+    "OMPL_BENCH_PLANNERS",
     "OMPL_PLANNERS",
+    "OmplBenchPlanner",
     "OmplOutcome",
     "in_fresh_process",
-    "plan_ompl",
     "seed_ompl",
     "slice_schedule",
 ]
@@ -132,26 +136,15 @@ def _geometry(zones: object, margin_m: float, extra: Sequence[object]) -> object
     return geom
 
 
-def plan_ompl(
-    name: str,
-    start_xy: NDArray[np.float64],
-    goal_xy: NDArray[np.float64],
-    goal_radius_m: float,
-    region_m: tuple[float, float, float, float],
-    zones: object,
-    margin_m: float,
-    budget_s: float,
-    seed: int,
-    extra_obstacles: Sequence[object] = (),
-    waypoint_cache: NDArray[np.float64] | None = None,
-) -> OmplOutcome:
-    """Plan one glider's path with the named planner (see :data:`OMPL_PLANNERS`)."""
+def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplOutcome:
+    """Plan one glider's path with the named planner (see :data:`OMPL_PLANNERS`), uncut."""
     from ompl import base as ob
     from ompl import geometric as og
     from ompl import util as ou
 
     ou.setLogLevel(ou.LOG_ERROR)
-    geom = _geometry(zones, margin_m, extra_obstacles)
+    geom = _geometry(problem.zones, problem.zone_margin_m, problem.extra_obstacles)
+    region_m = problem.region_m
 
     space = ob.RealVectorStateSpace(2)
     bounds = ob.RealVectorBounds(2)
@@ -183,17 +176,17 @@ def plan_ompl(
     si.setMotionValidator(motion)
     si.setup()
     start = si.allocState()
-    start[0], start[1] = float(start_xy[0]), float(start_xy[1])
+    start[0], start[1] = float(problem.start_xyz_m[0]), float(problem.start_xyz_m[1])
     goal = si.allocState()
-    goal[0], goal[1] = float(goal_xy[0]), float(goal_xy[1])
+    goal[0], goal[1] = float(problem.goal_xyz_m[0]), float(problem.goal_xyz_m[1])
     pdef = ob.ProblemDefinition(si)
-    pdef.setStartAndGoalStates(start, goal, float(goal_radius_m))
+    pdef.setStartAndGoalStates(start, goal, float(problem.goal_radius_m))
     pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
 
     if name == "LazyRRT":
         planner = _python_planner(ob, og, si, "LazyRRT", seed, None)
     elif name == "ExtendedRRT":
-        planner = _python_planner(ob, og, si, "ExtendedRRT", seed, waypoint_cache)
+        planner = _python_planner(ob, og, si, "ExtendedRRT", seed, problem.waypoint_cache)
     else:
         planner = getattr(og, name)(si)
     planner.setProblemDefinition(pdef)
@@ -363,3 +356,47 @@ def _python_planner(
             return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
 
     return TreePlanner(si)
+
+
+_SEEDED_IN_PID: int | None = None
+
+
+def _seed_once_per_process(seed: int) -> None:
+    """Seed OMPL on the first plan of a process: later plans in the same process (the
+    runner's repair rounds) continue its stream, as OMPL cannot be re-seeded."""
+    global _SEEDED_IN_PID
+    if os.getpid() != _SEEDED_IN_PID:
+        seed_ompl(seed)
+        _SEEDED_IN_PID = os.getpid()
+
+
+@dataclass(frozen=True)
+class OmplBenchPlanner:
+    """An OMPL planner (or one written here on OMPL's API) as a benchmark planner.
+
+    It plans in the plane with the full map and knows nothing of the other gliders: the
+    runner repairs timed conflicts. Each glider is planned in a fresh process, seeded on its
+    first plan there.
+    """
+
+    name: str
+    anytime: bool = False
+
+    native_separation = False
+    fresh_process = True
+
+    def configured(self, cfg: object) -> OmplBenchPlanner:
+        return self
+
+    def plan(self, problem: PlanProblem, budget_s: float, seed: int) -> PlanOutcome:
+        _seed_once_per_process(seed)
+        out = _solve(self.name, problem, budget_s, seed)
+        if not out.solved:
+            return PlanOutcome(np.zeros((0, 3)), False, False, out.plan_s, out.first_s, out.trace)
+        xy, reached = cut_at_region(out.xy, problem.goal_xy_m, problem.goal_radius_m)
+        return PlanOutcome.from_xy(
+            xy, problem.alt_m, True, reached, out.plan_s, first_s=out.first_s, trace=out.trace
+        )
+
+
+OMPL_BENCH_PLANNERS = tuple(OmplBenchPlanner(n, anytime=n in ANYTIME) for n in OMPL_PLANNERS)

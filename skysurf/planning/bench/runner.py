@@ -1,21 +1,23 @@
 """Run the benchmark: every planner on every instance, gliders in priority order.
 
 Prioritised planning for every planner: glider 1 is planned first, glider 2 avoids glider 1's
-timed path, glider 3 avoids both (all paths flown from t = 0 at the benchmark airspeed).
-- HwH avoids the earlier timed paths natively (predicted occupancy in space-time); the bench
-  flies it at the benchmark airspeed only (V_min = V_max = cruise), so that its timing is the
-  one the metric assumes. A fresh planner per glider (no cache shared between gliders).
-- OMPL planners plan in the plane; a plan whose timed path comes within R_safe + 5 m of an
-  earlier glider is repaired: the earlier glider's path around the conflict (+-5 s) grown by
-  R_safe + 5 m becomes an obstacle and the glider is planned again with a fresh budget, at most
-  ``repair_rounds`` times (the planning time counts every round).
-- pymoo heuristics carry the separation to the earlier paths in their safety objective.
+timed path, glider 3 avoids both (all paths flown from t = 0 at the benchmark airspeed). Each
+glider is one :class:`~skysurf.planning.bench.problem.PlanProblem` handed to the planner's
+``plan(problem, budget_s, seed)`` (:mod:`skysurf.planning.bench.planners`).
+- A planner with ``native_separation`` (HwH, the pymoo heuristics) avoids the earlier paths
+  itself: one plan per glider.
+- Any other (the OMPL planners) plans in the plane; a plan whose timed path comes within
+  R_safe + 5 m of an earlier glider is repaired: the earlier glider's path around the conflict
+  (+-5 s) grown by R_safe + 5 m becomes an obstacle and the glider is planned again with a
+  fresh budget, at most ``repair_rounds`` times (the planning time counts every round). An
+  anytime planner is also timed to HwH's length.
+- A planner with ``fresh_process`` plans each glider (all its rounds) in a forked process.
 """
 
 from __future__ import annotations
 
+import dataclasses
 import math
-import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
@@ -24,7 +26,7 @@ import shapely
 from numpy.typing import NDArray
 
 from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.heuristics import HEURISTICS, plan_heuristic
+from skysurf.planning.bench.hwh_bench import hwh_config
 from skysurf.planning.bench.instances import Instance
 from skysurf.planning.bench.metrics import (
     GliderResult,
@@ -32,17 +34,13 @@ from skysurf.planning.bench.metrics import (
     polyline_length,
     violation_lengths,
 )
-from skysurf.planning.bench.ompl_planners import (
-    ANYTIME,
-    OMPL_PLANNERS,
-    in_fresh_process,
-    plan_ompl,
-    seed_ompl,
-)
-from skysurf.planning.hwh import HwHConfig, HwHPlanner, TimedPath
+from skysurf.planning.bench.ompl_planners import in_fresh_process
+from skysurf.planning.bench.planners import PLANNERS, BenchPlanner
+from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.planning.hwh import TimedPath
 from skysurf.sim.seeds import stream
 
-__all__ = ["InstanceRun", "hwh_config", "run_instance", "timed_conflict_obstacles"]
+__all__ = ["InstanceRun", "hwh_config", "plan_problem", "run_instance", "timed_conflict_obstacles"]
 
 CONFLICT_BUFFER_M = 5.0
 CONFLICT_WINDOW_S = 5.0
@@ -57,39 +55,8 @@ class InstanceRun:
     paths: dict[str, list[NDArray[np.float64]]] = field(default_factory=dict)
 
 
-def hwh_config(cfg: BenchPathsConfig, local: bool = False) -> HwHConfig:
-    """HwH at the one benchmark airspeed; zones perceived over the whole region (or, local,
-    within H_L)."""
-    v = cfg.airspeed_mps
-    r = cfg.region_m
-    if local:
-        vis = cfg.hwh.horizon_m
-    elif cfg.hwh.visibility_m is None:
-        vis = float(np.hypot(r[2] - r[0], r[3] - r[1]))
-    else:
-        vis = cfg.hwh.visibility_m
-    return HwHConfig.from_bank(
-        bank_max_rad=cfg.bank_max_rad,
-        v_min_mps=v,
-        v_max_mps=v,
-        v_cruise_mps=v,
-        hop_s=cfg.hwh.hop_s,
-        horizon_m=cfg.hwh.horizon_m,
-        horizon_s=cfg.hwh.horizon_s,
-        visibility_m=vis,
-        r_safe_m=cfg.r_safe_m,
-        rho=cfg.hwh.rho,
-        zone_margin_m=cfg.zone_margin_m,
-    )
-
-
 def _seed(inst: Instance, planner: str, glider: int, round_: int = 0) -> int:
     return int(stream(inst.seed, f"{planner}/{glider}/{round_}").integers(0, 2**31 - 1))
-
-
-def _timed(xy: NDArray[np.float64], cfg: BenchPathsConfig) -> TimedPath:
-    xyz = np.column_stack([xy[:, :2], np.full(len(xy), cfg.alt_m)])
-    return TimedPath.from_xyz(xyz, cfg.airspeed_mps)
 
 
 def timed_conflict_obstacles(
@@ -151,43 +118,61 @@ def _result(
     )
 
 
-def _run_hwh(
-    cfg: BenchPathsConfig, inst: Instance, run: InstanceRun, name: str = "HwH"
-) -> list[float]:
-    hcfg = hwh_config(cfg, local=name == "HwH_local")
-    done: list[TimedPath] = []
-    lengths = []
-    for k in range(inst.gliders):
-        planner = HwHPlanner(hcfg, inst.zones)
-        t0 = time.perf_counter()
-        p = planner.plan_path(
-            inst.starts_xyz[k],
-            float(inst.headings_rad[k]),
-            inst.destination_xyz,
-            inst.dest_radius_m,
-            done,
-        )
-        plan_s = time.perf_counter() - t0
-        # the metric re-times every path from its geometry at the one airspeed
-        path = TimedPath.from_xyz(p.xyz_m, cfg.airspeed_mps, reached=p.reached)
-        run.results.append(_result(name, inst, k, path, done, cfg, plan_s, first_solution_s=plan_s))
-        run.paths.setdefault(name, []).append(p.xyz_m[:, :2])
-        lengths.append(path.length_m if p.reached else math.nan)
-        done.append(path)
-    return lengths
+def plan_problem(
+    cfg: BenchPathsConfig, inst: Instance, k: int, others: list[TimedPath]
+) -> PlanProblem:
+    """Glider ``k`` of an instance, after the gliders whose timed paths are ``others``."""
+    return PlanProblem(
+        start_xyz_m=inst.starts_xyz[k],
+        start_heading_rad=float(inst.headings_rad[k]),
+        goal_xyz_m=inst.destination_xyz,
+        goal_radius_m=inst.dest_radius_m,
+        region_m=cfg.region_m,
+        zones=inst.zones,
+        zone_margin_m=cfg.zone_margin_m,
+        alt_m=cfg.alt_m,
+        airspeed_mps=cfg.airspeed_mps,
+        r_safe_m=cfg.r_safe_m,
+        bank_max_rad=cfg.bank_max_rad,
+        others=tuple(others),
+    )
 
 
-def _plan_glider_ompl(
-    name: str,
+@dataclass
+class _Planned:
+    """One glider's plan as the runner scores it."""
+
+    path: TimedPath | None  # re-timed at the one airspeed; None: nothing to evaluate
+    xy: NDArray[np.float64]  # for the figure
+    plan_s: float
+    first_s: float
+    extra: dict[str, float] = field(default_factory=dict)
+
+
+def _timed(out: PlanOutcome, cfg: BenchPathsConfig) -> TimedPath | None:
+    """The metric re-times every path from its geometry at the one airspeed."""
+    if not out.solved:
+        return None
+    return TimedPath.from_xyz(out.xyz_m, cfg.airspeed_mps, reached=out.reached)
+
+
+def _plan_native(
+    planner: BenchPlanner, cfg: BenchPathsConfig, inst: Instance, k: int, done: list[TimedPath]
+) -> _Planned:
+    out = planner.plan(plan_problem(cfg, inst, k, done), cfg.budget_s, _seed(inst, planner.name, k))
+    return _Planned(_timed(out, cfg), out.xyz_m[:, :2], out.plan_s, out.first_s)
+
+
+def _plan_with_repairs(
+    planner: BenchPlanner,
     cfg: BenchPathsConfig,
     inst: Instance,
     k: int,
     done: list[TimedPath],
     hwh_len_m: float,
-) -> tuple[TimedPath | None, float, float, float, int]:
-    """One glider with repairs, in a fresh process seeded from the instance: (path, planning
-    time, time to first solution, time to HwH's length, repairs)."""
-    seed_ompl(_seed(inst, name, k))
+) -> _Planned:
+    """One glider planned, then replanned around its timed conflicts with earlier gliders."""
+    problem = plan_problem(cfg, inst, k, done)
     centre = inst.destination_xyz[:2]
     extra: list[object] = []
     spent = 0.0
@@ -197,100 +182,73 @@ def _plan_glider_ompl(
     path = None
     cache = np.vstack([d.xyz_m[:, :2] for d in done]) if done else None
     for rnd in range(cfg.repair_rounds + 1):
-        out = plan_ompl(
-            name,
-            inst.starts_xyz[k, :2],
-            centre,
-            inst.dest_radius_m,
-            cfg.region_m,
-            inst.zones,
-            cfg.zone_margin_m,
-            cfg.budget_s,
-            _seed(inst, name, k, rnd),
-            extra,
-            cache,
-        )
+        problem = dataclasses.replace(problem, extra_obstacles=tuple(extra), waypoint_cache=cache)
+        out = planner.plan(problem, cfg.budget_s, _seed(inst, planner.name, k, rnd))
         if math.isnan(first) and out.solved:
             first = spent + out.first_s
-        if name in ANYTIME and math.isfinite(hwh_len_m):
+        if planner.anytime and math.isfinite(hwh_len_m):
             t_hwh = _time_to_length(out.trace, hwh_len_m, centre, inst.dest_radius_m, spent)
         spent += out.plan_s
-        if not out.solved:
-            return None, spent, first, t_hwh, repairs
-        xy, reached = cut_at_region(out.xy, centre, inst.dest_radius_m)
-        path = TimedPath.from_xyz(
-            np.column_stack([xy, np.full(len(xy), cfg.alt_m)]),
-            cfg.airspeed_mps,
-            reached=reached,
-        )
+        path = _timed(out, cfg)
+        if path is None:
+            break
         new = timed_conflict_obstacles(path, done, cfg.r_safe_m)
         if not new or rnd == cfg.repair_rounds:
             break
         extra += new
         repairs += 1
         cache = path.xyz_m[:, :2] if cache is None else np.vstack([cache, path.xyz_m[:, :2]])
-    return path, spent, first, t_hwh, repairs
+    xy = path.xyz_m[:, :2] if path is not None else np.zeros((0, 2))
+    extras = {"time_to_hwh_s": t_hwh, "hwh_length_m": hwh_len_m, "repairs": repairs}
+    return _Planned(path, xy, spent, first, extras)
 
 
-def _run_ompl(
-    name: str, cfg: BenchPathsConfig, inst: Instance, run: InstanceRun, hwh_len: list[float]
-) -> None:
+def _plan_glider(
+    planner: BenchPlanner,
+    cfg: BenchPathsConfig,
+    inst: Instance,
+    k: int,
+    done: list[TimedPath],
+    hwh_len_m: float,
+) -> _Planned:
+    if planner.native_separation:
+        return _plan_native(planner, cfg, inst, k, done)
+    return _plan_with_repairs(planner, cfg, inst, k, done, hwh_len_m)
+
+
+def _run_planner(
+    planner: BenchPlanner,
+    cfg: BenchPathsConfig,
+    inst: Instance,
+    run: InstanceRun,
+    hwh_len: list[float],
+) -> list[float]:
+    """Every glider of the instance in priority order; returns the reached lengths."""
     done: list[TimedPath] = []
+    lengths = []
     for k in range(inst.gliders):
         hl = hwh_len[k] if k < len(hwh_len) else math.nan
-        path, spent, first, t_hwh, repairs = in_fresh_process(
-            _plan_glider_ompl, name, cfg, inst, k, done, hl
-        )
+        args = (planner, cfg, inst, k, done, hl)
+        p = in_fresh_process(_plan_glider, *args) if planner.fresh_process else _plan_glider(*args)
         run.results.append(
             _result(
-                name,
+                planner.name,
                 inst,
                 k,
-                path,
+                p.path,
                 done,
                 cfg,
-                spent,
-                first_solution_s=first,
-                time_to_hwh_s=t_hwh,
-                hwh_length_m=hl,
-                repairs=repairs,
+                p.plan_s,
+                first_solution_s=p.first_s,
+                **p.extra,
             )
         )
-        run.paths.setdefault(name, []).append(
-            path.xyz_m[:, :2] if path is not None else np.zeros((0, 2))
-        )
-        if path is not None:
-            done.append(path)
-
-
-def _run_heuristic(name: str, cfg: BenchPathsConfig, inst: Instance, run: InstanceRun) -> None:
-    done: list[TimedPath] = []
-    centre = inst.destination_xyz[:2]
-    for k in range(inst.gliders):
-        out = plan_heuristic(
-            name,
-            inst.starts_xyz[k, :2],
-            centre,
-            inst.dest_radius_m,
-            cfg.region_m,
-            inst.zones,
-            cfg.zone_margin_m,
-            done,
-            cfg.r_safe_m,
-            cfg.airspeed_mps,
-            cfg.alt_m,
-            cfg.heuristics,
-            _seed(inst, name, k),
-        )
-        path = _timed(out.xy, cfg) if out.solved else None
-        if path is not None:
-            path = TimedPath.from_xyz(path.xyz_m, cfg.airspeed_mps, reached=out.solved)
-        run.results.append(
-            _result(name, inst, k, path, done, cfg, out.plan_s, first_solution_s=out.plan_s)
-        )
-        run.paths.setdefault(name, []).append(out.xy)
-        if path is not None:
-            done.append(path)
+        run.paths.setdefault(planner.name, []).append(p.xy)
+        reached = p.path is not None and p.path.reached
+        lengths.append(p.path.length_m if reached else math.nan)
+        if p.path is not None:
+            done.append(p.path)
+    return lengths
 
 
 def run_instance(
@@ -303,21 +261,12 @@ def run_instance(
     names = cfg.planners if planners is None else planners
     run = InstanceRun([])
     hwh_len: list[float] = []
-    if "HwH" in names:
-        hwh_len = _run_hwh(cfg, inst, run)
-        if progress:
-            progress("HwH")
-    for name in names:
+    order = (["HwH"] if "HwH" in names else []) + [n for n in names if n != "HwH"]
+    for name in order:
+        planner = PLANNERS.get(name, where="bench_paths.planners").configured(cfg)
+        lengths = _run_planner(planner, cfg, inst, run, hwh_len)
         if name == "HwH":
-            continue
-        if name == "HwH_local":
-            _run_hwh(cfg, inst, run, name)
-        elif name in OMPL_PLANNERS:
-            _run_ompl(name, cfg, inst, run, hwh_len)
-        elif name in HEURISTICS:
-            _run_heuristic(name, cfg, inst, run)
-        else:  # pragma: no cover - the config validates names
-            raise ValueError(name)
+            hwh_len = lengths
         if progress:
             progress(name)
     return run
