@@ -23,7 +23,9 @@ import sys
 import time
 from pathlib import Path
 
-METHODS = ("dlnt", "nsga3", "remo", "nsga3_warm", "default")
+from skysurf.tuning.methods import TUNING_METHODS  # light: loads no optimiser
+
+METHODS = TUNING_METHODS.names()
 
 
 def run_one(channel: str, method: str, budget: int, seed: int) -> dict:

@@ -12,6 +12,7 @@ import argparse
 from pathlib import Path
 
 from skysurf.errors import InputError
+from skysurf.tuning.methods import TUNING_METHODS  # light: loads no optimiser
 
 _WHERE = "<command line>"
 # The channels of skysurf.autopilot.autopilot.GAINS and "all", spelled out so that building
@@ -25,7 +26,11 @@ def register(subparsers) -> None:
         "tune", help="tune autopilot gains (DLnT, NSGA-III or REMO) in JSBSim episodes"
     )
     p.add_argument("--channel", default="all", choices=list(CHANNELS), help="gains to tune")
-    p.add_argument("--method", default="dlnt", choices=["dlnt", "nsga3", "remo"])
+    p.add_argument(
+        "--method",
+        default="dlnt",
+        help=f"tuning method, one of {', '.join(TUNING_METHODS.names())} (default dlnt)",
+    )
     p.add_argument("--budget", type=int, default=200, help="episodes (default 200)")
     p.add_argument("--seed", type=int, default=1, help="seed of the tuner")
     p.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
@@ -38,16 +43,10 @@ def _check(args: argparse.Namespace) -> None:
         raise InputError(_WHERE, "must be at least 1 episode", key="--budget")
     if args.seed < 0:
         raise InputError(_WHERE, "must be >= 0", key="--seed")
-    if args.method == "remo":
-        from skysurf.tuning.baselines import remo_available
+    from skysurf.tuning.methods import tuning_method
 
-        if not remo_available():
-            raise InputError(
-                _WHERE,
-                "REMO needs ddmtolab: pip install '.[remo]' && pip install --no-deps "
-                "ddmtolab==1.0.10",
-                key="--method",
-            )
+    # unknown: one line listing the registered methods; not installed: what to install
+    tuning_method(args.method, where="--method")
 
 
 def cmd(args: argparse.Namespace) -> int:

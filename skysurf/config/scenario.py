@@ -31,7 +31,9 @@ from pydantic import (
 from shapely.geometry import LineString, Point, Polygon
 from shapely.validation import explain_validity
 
+from skysurf.autopilot.inner_loops import INNER_LOOPS
 from skysurf.cooperation.strategies import STRATEGIES
+from skysurf.faults import FAULT_KINDS
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.planning.coverage import SweepRule
@@ -41,6 +43,7 @@ from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, 
 
 __all__ = [
     "AircraftConfig",
+    "AutopilotConfig",
     "FaultSpec",
     "FixedTarget",
     "FixedThermal",
@@ -431,21 +434,35 @@ class NoFlyZone(_Section):
         return Polygon(self.polygon_m)
 
 
-FaultKind = Literal["lost"]
-
-
 class FaultSpec(_Section):
-    """One [[faults]] entry: glider ``glider`` (1-based) is lost at ``at_s`` (a radio or
-    airframe failure the scenario injects; the glider is retired, the mission goes on)."""
+    """One [[faults]] entry: glider ``glider`` (1-based) is struck at ``at_s`` by a fault of a
+    registered ``kind`` (:data:`skysurf.faults.FAULT_KINDS`). Today's only kind, ``lost``, is a
+    radio or airframe failure: the glider is retired, the mission goes on."""
 
     glider: Int = Field(ge=1)
     at_s: Float = Field(ge=0.0)
-    kind: FaultKind = "lost"
+    kind: Str = "lost"
     reason: Str = "injected fault"
+
+    @field_validator("kind")
+    @classmethod
+    def _registered_kind(cls, name: str) -> str:
+        return registered_name(FAULT_KINDS, name)
+
+
+class AutopilotConfig(_Section):
+    """[autopilot]: which inner loop flies the attitude channels, a registered one
+    (:data:`skysurf.autopilot.inner_loops.INNER_LOOPS`; default ``pid``, today's)."""
+
+    inner_loop: Str = "pid"
+
+    @field_validator("inner_loop")
+    @classmethod
+    def _registered_loop(cls, name: str) -> str:
+        return registered_name(INNER_LOOPS, name)
 
 
 TuningChannel = Literal["roll", "heading", "pitch", "altitude", "airspeed", "yaw", "all"]
-TuningMethod = Literal["dlnt", "nsga3", "remo"]
 
 
 class TuningConfig(_Section):
@@ -456,8 +473,15 @@ class TuningConfig(_Section):
     period_s: Float = Field(600.0, gt=0.0)
     first_s: Float | None = Field(None, ge=0.0)
     channel: TuningChannel = "all"
-    method: TuningMethod = "dlnt"
+    method: Str = "dlnt"  # a registered tuning method (skysurf.tuning.methods)
     budget: Int = Field(40, ge=1)
+
+    @field_validator("method")
+    @classmethod
+    def _registered_method(cls, name: str) -> str:
+        from skysurf.tuning.methods import TUNING_METHODS
+
+        return registered_name(TUNING_METHODS, name)
 
 
 class OutputConfig(_Section):
@@ -483,6 +507,7 @@ class Scenario(_Section):
     strategy: Str = "non-cooperative"
     region: RegionConfig = RegionConfig()
     aircraft: AircraftConfig = AircraftConfig()
+    autopilot: AutopilotConfig = AutopilotConfig()
     rates: RatesConfig = RatesConfig()
     gliders: GlidersConfig = GlidersConfig()
     thermals: ThermalsConfig = ThermalsConfig()

@@ -9,6 +9,7 @@ classifier  the 2x64 dominance network (torch, imported lazily)
 dlnt        the DLnT algorithm
 baselines   NSGA-III (pymoo), REMO (ddmtolab), default gains
 results     the one selection rule and the `TuningResult`
+methods     the tuning-method protocol and registry (DLnT, NSGA-III, REMO, baselines)
 runner      `tune(channel, method, budget, seed)`
 periodic    `PeriodicTuner`, retuning within time horizons during a mission
 gains_io    the gains TOML file; plots: command against response before and after

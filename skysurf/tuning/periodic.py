@@ -39,7 +39,8 @@ class PeriodicTuningConfig:
     reference: Reference = TRAIN
 
     def __post_init__(self) -> None:
-        from skysurf.tuning.runner import METHODS
+        from skysurf.registry import UnknownNameError
+        from skysurf.tuning.methods import TUNING_METHODS
 
         if self.period_s <= 0:
             raise ValueError("period_s must be positive")
@@ -47,8 +48,10 @@ class PeriodicTuningConfig:
             raise ValueError("budget must be at least 1")
         if self.channel not in CHANNELS:
             raise ValueError(f"unknown channel {self.channel!r}")
-        if self.method not in METHODS:
-            raise ValueError(f"unknown method {self.method!r}")
+        try:
+            TUNING_METHODS.canonical(self.method)
+        except UnknownNameError as exc:
+            raise ValueError(str(exc)) from None
         if self.seed is None:
             raise ValueError("a seed is required (None is not a seed)")
 

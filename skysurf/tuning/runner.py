@@ -1,20 +1,24 @@
-"""`tune`: one method, one channel, one budget, one seed -> a `TuningResult`."""
+"""`tune`: one method, one channel, one budget, one seed -> a `TuningResult`.
+
+The methods are the members of :data:`skysurf.tuning.methods.TUNING_METHODS`.
+"""
 
 from __future__ import annotations
 
 import time
 from collections.abc import Mapping
+from typing import Any
 
 from skysurf.fdm.airframe import Airframe
-from skysurf.tuning.baselines import run_default, run_nsga3, run_remo
-from skysurf.tuning.dlnt import DLnT, DLnTConfig
+from skysurf.tuning.dlnt import DLnTConfig
 from skysurf.tuning.episode import EpisodeConfig
+from skysurf.tuning.methods import TUNING_METHODS, tuning_method
 from skysurf.tuning.problem import TuningProblem
 from skysurf.tuning.reference import TRAIN, Reference
 from skysurf.tuning.results import TuningResult, select_best
 from skysurf.tuning.space import CHANNELS
 
-METHODS = ("dlnt", "nsga3", "remo", "default", "nsga3_warm")
+__all__ = ["tune"]
 
 
 def tune(
@@ -28,6 +32,7 @@ def tune(
     reference: Reference = TRAIN,
     episode: EpisodeConfig | None = None,
     dlnt: DLnTConfig | None = None,
+    config: Any = None,
     constrained: bool = True,
     check_steps: bool = True,
     shortlist: int = 30,
@@ -36,11 +41,13 @@ def tune(
 
     An evaluation is one episode on the reference plus (if `constrained`) the step tests of
     the channels the gains act on; `check_steps` flies all five tests for the selected gains.
+    `config` is the method's own settings (`dlnt` is the same, for DLnT). An unknown method
+    raises UnknownNameError (one line listing the registered methods).
     """
     if channel not in CHANNELS:
         raise ValueError(f"unknown channel {channel!r}; one of {', '.join(CHANNELS)}")
-    if method not in METHODS:
-        raise ValueError(f"unknown method {method!r}; one of {', '.join(METHODS)}")
+    tuner = tuning_method(method)
+    method = TUNING_METHODS.canonical(method)
     if budget < 1:
         raise ValueError("the budget is at least one episode")
     if seed is None:
@@ -55,16 +62,7 @@ def tune(
         episode=episode or EpisodeConfig(),
         constrained=constrained,
     )
-    if method == "dlnt":
-        info = DLnT(problem, seed, dlnt).run().to_dict()
-    elif method == "nsga3":
-        info = run_nsga3(problem, seed)
-    elif method == "nsga3_warm":
-        info = run_nsga3(problem, seed, warm=True)
-    elif method == "remo":
-        info = run_remo(problem, seed)
-    else:
-        info = run_default(problem, seed)
+    info = tuner.run(problem, seed, config if config is not None else dlnt)
     info["requests"] = problem.requests
     checks = problem.check_wall_s
     sel = select_best(problem, shortlist=shortlist, check_steps=check_steps)
