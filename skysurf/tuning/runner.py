@@ -21,6 +21,15 @@ from skysurf.tuning.space import CHANNELS
 __all__ = ["tune"]
 
 
+def _check_args(channel: str, budget: int, seed: int) -> None:
+    if channel not in CHANNELS:
+        raise ValueError(f"unknown channel {channel!r}; one of {', '.join(CHANNELS)}")
+    if budget < 1:
+        raise ValueError("the budget is at least one episode")
+    if seed is None:
+        raise ValueError("a seed is required (None is not a seed)")
+
+
 def tune(
     channel: str,
     method: str,
@@ -44,14 +53,9 @@ def tune(
     `config` is the method's own settings (`dlnt` is the same, for DLnT). An unknown method
     raises UnknownNameError (one line listing the registered methods).
     """
-    if channel not in CHANNELS:
-        raise ValueError(f"unknown channel {channel!r}; one of {', '.join(CHANNELS)}")
+    _check_args(channel, budget, seed)
     tuner = tuning_method(method)
     method = TUNING_METHODS.canonical(method)
-    if budget < 1:
-        raise ValueError("the budget is at least one episode")
-    if seed is None:
-        raise ValueError("a seed is required (None is not a seed)")
     t0 = time.perf_counter()
     problem = TuningProblem(
         channel,

@@ -1,12 +1,13 @@
 """OMPL baselines: RRT, RRTConnect, RRT*, Informed RRT*, BIT*, and Lazy-RRT and Extended-RRT
-written here on OMPL's planner API (ompl 2.0.1 exposes no LazyRRT; ERRT is in no release).
+written here on OMPL's planner API in ``ompl_tree`` (ompl 2.0.1 exposes no LazyRRT; ERRT is in
+no release). Each is a :class:`OmplBenchPlanner` of the benchmark's planner registry.
 
 Every planner gets the full map, as in the paper: a 2-D real vector space over the region with
 an exact validity checker and motion validator (a state or straight motion is valid when it
 keeps ``zone_margin_m`` from every zone, the same free space HwH plans in; shapely geometry,
 no resolution sampling). The goal is the destination region (the centre with the region's
-radius as tolerance). OMPL is seeded with ``ompl.util.RNG.setSeed`` right before each plan;
-every OMPL object is built inside the function that uses it.
+radius as tolerance). OMPL is seeded with ``ompl.util.RNG.setSeed`` on the first plan of each
+(fresh) process; every OMPL object is built inside the function that uses it.
 
 Anytime planners (RRT*, Informed RRT*, BIT*) use the whole budget in growing slices, and the
 best solution after each slice is recorded: this gives the time to the first solution and the
@@ -28,6 +29,7 @@ import shapely
 from numpy.typing import NDArray
 
 from skysurf.planning.bench.metrics import cut_at_region
+from skysurf.planning.bench.ompl_tree import tree_planner
 from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
 
 __all__ = [
@@ -53,10 +55,6 @@ OMPL_PLANNERS = (
 ANYTIME = frozenset({"RRTstar", "InformedRRTstar", "BITstar"})
 
 T = TypeVar("T")
-
-LAZY_RRT_GOAL_BIAS = 0.05  # OMPL's LazyRRT default
-ERRT_GOAL_P = 0.1  # Bruce & Veloso (2002): goal with p, a cached waypoint with q, else random
-ERRT_WAYPOINT_Q = 0.4
 
 
 @dataclass
@@ -136,13 +134,9 @@ def _geometry(zones: object, margin_m: float, extra: Sequence[object]) -> object
     return geom
 
 
-def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplOutcome:
-    """Plan one glider's path with the named planner (see :data:`OMPL_PLANNERS`), uncut."""
-    from ompl import base as ob
-    from ompl import geometric as og
-    from ompl import util as ou
-
-    ou.setLogLevel(ou.LOG_ERROR)
+def _space_information(ob: object, problem: PlanProblem) -> tuple[object, ...]:
+    """The plane over the region with exact validity and motion checks: (space information,
+    and the Python objects OMPL calls back into, which must outlive the plan)."""
     geom = _geometry(problem.zones, problem.zone_margin_m, problem.extra_obstacles)
     region_m = problem.region_m
 
@@ -175,6 +169,40 @@ def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplO
     motion = ExactMotion(si)  # keep a Python reference while OMPL uses it
     si.setMotionValidator(motion)
     si.setup()
+    return si, space, valid, motion
+
+
+def _solve_anytime(
+    planner: object, best: Callable[[], NDArray[np.float64] | None], budget_s: float
+) -> OmplOutcome:
+    """Spend the whole budget in growing slices, recording each improved solution."""
+    t0 = time.perf_counter()
+    trace: list[tuple[float, NDArray[np.float64]]] = []
+    first = math.nan
+    for sl in slice_schedule(budget_s):
+        planner.solve(sl)
+        now = time.perf_counter() - t0
+        xy = best()
+        if xy is not None:
+            if math.isnan(first):
+                first = now
+            if not trace or len(trace[-1][1]) != len(xy) or np.any(trace[-1][1] != xy):
+                trace.append((now, xy))
+    plan_s = time.perf_counter() - t0
+    xy = best()
+    return OmplOutcome(
+        xy if xy is not None else np.zeros((0, 2)), xy is not None, plan_s, first, trace
+    )
+
+
+def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplOutcome:
+    """Plan one glider's path with the named planner (see :data:`OMPL_PLANNERS`), uncut."""
+    from ompl import base as ob
+    from ompl import geometric as og
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LOG_ERROR)
+    si, _space, _valid, motion = _space_information(ob, problem)
     start = si.allocState()
     start[0], start[1] = float(problem.start_xyz_m[0]), float(problem.start_xyz_m[1])
     goal = si.allocState()
@@ -184,9 +212,9 @@ def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplO
     pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
 
     if name == "LazyRRT":
-        planner = _python_planner(ob, og, si, "LazyRRT", seed, None)
+        planner = tree_planner(ob, og, si, "LazyRRT", seed, None)
     elif name == "ExtendedRRT":
-        planner = _python_planner(ob, og, si, "ExtendedRRT", seed, problem.waypoint_cache)
+        planner = tree_planner(ob, og, si, "ExtendedRRT", seed, problem.waypoint_cache)
     else:
         planner = getattr(og, name)(si)
     planner.setProblemDefinition(pdef)
@@ -200,24 +228,9 @@ def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplO
         states = pdef.getSolutionPath().getStates()
         return np.array([[s[0], s[1]] for s in states])
 
-    t0 = time.perf_counter()
     if name in ANYTIME:
-        trace: list[tuple[float, NDArray[np.float64]]] = []
-        first = math.nan
-        for sl in slice_schedule(budget_s):
-            planner.solve(sl)
-            now = time.perf_counter() - t0
-            xy = best()
-            if xy is not None:
-                if math.isnan(first):
-                    first = now
-                if not trace or len(trace[-1][1]) != len(xy) or np.any(trace[-1][1] != xy):
-                    trace.append((now, xy))
-        plan_s = time.perf_counter() - t0
-        xy = best()
-        return OmplOutcome(
-            xy if xy is not None else np.zeros((0, 2)), xy is not None, plan_s, first, trace
-        )
+        return _solve_anytime(planner, best, budget_s)
+    t0 = time.perf_counter()
     if name in ("LazyRRT", "ExtendedRRT"):  # a Python solve() takes the condition itself
         planner.solve(ob.timedPlannerTerminationCondition(float(budget_s)))
     else:
@@ -232,130 +245,6 @@ def _solve(name: str, problem: PlanProblem, budget_s: float, seed: int) -> OmplO
         plan_s if solved else math.nan,
         [(plan_s, xy)] if solved else [],
     )
-
-
-def _python_planner(
-    ob: object,
-    og: object,
-    si: object,
-    kind: str,
-    seed: int,
-    cache: NDArray[np.float64] | None,
-) -> object:
-    """Lazy-RRT or Extended-RRT as a Python subclass of ``ompl.base.Planner``."""
-    rng = np.random.default_rng(np.random.SeedSequence(int(seed), spawn_key=(7,)))
-    space = si.getStateSpace()
-    b = space.getBounds()
-    lo = np.array([b.low[0], b.low[1]])
-    hi = np.array([b.high[0], b.high[1]])
-    range_m = 0.2 * float(np.hypot(*(hi - lo)))  # OMPL's default range for RRTs
-    waypoints = np.zeros((0, 2)) if cache is None else np.asarray(cache, dtype=float)
-
-    class TreePlanner(ob.Planner):
-        """RRT on numpy arrays; lazy (edges checked only on a candidate path) or extended
-        (targets: the goal, a waypoint of earlier plans, or a uniform sample)."""
-
-        def __init__(self, si_: object) -> None:
-            super().__init__(si_, kind)
-            self.si_ = si_
-
-        def solve(self, ptc: object) -> object:
-            pdef = self.getProblemDefinition()
-            goal = pdef.getGoal()
-            s0 = pdef.getStartState(0)
-            g = goal.getState()
-            gxy = np.array([g[0], g[1]])
-            tol = goal.getThreshold()
-            mv = self.si_.getMotionValidator()
-            a = self.si_.allocState()
-            c = self.si_.allocState()
-            cap = 1024
-            pts = np.empty((cap, 2))
-            parent = np.empty(cap, dtype=np.int64)
-            alive = np.zeros(cap, dtype=bool)
-            checked = np.zeros(cap, dtype=bool)  # edge to parent known valid (lazy)
-            pts[0] = (s0[0], s0[1])
-            parent[0] = -1
-            alive[0] = True
-            checked[0] = True
-            n = 1
-
-            def edge_ok(i: int) -> bool:
-                p = pts[parent[i]]
-                a[0], a[1] = float(p[0]), float(p[1])
-                c[0], c[1] = float(pts[i][0]), float(pts[i][1])
-                return bool(mv.checkMotion(a, c))
-
-            while not ptc():
-                u = rng.random()
-                if u < (ERRT_GOAL_P if kind == "ExtendedRRT" else LAZY_RRT_GOAL_BIAS):
-                    target = gxy
-                elif kind == "ExtendedRRT" and len(waypoints) and u < ERRT_GOAL_P + ERRT_WAYPOINT_Q:
-                    target = waypoints[rng.integers(len(waypoints))]
-                else:
-                    target = lo + rng.random(2) * (hi - lo)
-                d2 = np.sum((pts[:n] - target) ** 2, axis=1)
-                d2[~alive[:n]] = np.inf
-                near = int(np.argmin(d2))
-                dist = math.sqrt(float(d2[near]))
-                if dist < 1e-9:
-                    continue
-                new = (
-                    target if dist <= range_m else pts[near] + (target - pts[near]) * range_m / dist
-                )
-                c[0], c[1] = float(new[0]), float(new[1])
-                if not self.si_.isValid(c):
-                    continue
-                if kind == "ExtendedRRT":
-                    a[0], a[1] = float(pts[near][0]), float(pts[near][1])
-                    if not mv.checkMotion(a, c):
-                        continue
-                if n == cap:
-                    cap *= 2
-                    pts = np.resize(pts, (cap, 2))
-                    parent = np.resize(parent, cap)
-                    alive = np.resize(alive, cap)
-                    checked = np.resize(checked, cap)
-                pts[n] = new
-                parent[n] = near
-                alive[n] = True
-                checked[n] = kind == "ExtendedRRT"
-                n += 1
-                if math.hypot(*(new - gxy)) > tol:
-                    continue
-                chain = [n - 1]
-                while parent[chain[-1]] >= 0:
-                    chain.append(int(parent[chain[-1]]))
-                chain.reverse()  # root first
-                broken = -1
-                for i in chain[1:]:
-                    if not checked[i]:
-                        if edge_ok(i):
-                            checked[i] = True
-                        else:
-                            broken = i
-                            break
-                if broken >= 0:  # drop the invalid edge's subtree and keep growing
-                    dead = np.zeros(n, dtype=bool)
-                    dead[broken] = True
-                    changed = True
-                    while changed:
-                        kids = alive[:n] & ~dead & (parent[:n] >= 0)
-                        kids &= dead[np.maximum(parent[:n], 0)]
-                        changed = bool(kids.any())
-                        dead |= kids
-                    alive[:n] &= ~dead
-                    continue
-                path = og.PathGeometric(self.si_)
-                for i in chain:
-                    st = self.si_.allocState()
-                    st[0], st[1] = float(pts[i][0]), float(pts[i][1])
-                    path.append(st)
-                pdef.addSolutionPath(path)
-                return ob.PlannerStatus(ob.PlannerStatus.EXACT_SOLUTION)
-            return ob.PlannerStatus(ob.PlannerStatus.TIMEOUT)
-
-    return TreePlanner(si)
 
 
 _SEEDED_IN_PID: int | None = None

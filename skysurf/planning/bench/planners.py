@@ -86,24 +86,10 @@ def check_planner_plans(
     from skysurf.planning.bench.config import BenchPathsConfig
     from skysurf.planning.bench.ompl_planners import in_fresh_process
 
-    cfg = cfg or BenchPathsConfig()
     # a zone beside the straight line: any planner that honours zones passes it
     square = [(300.0, 900.0), (500.0, 900.0), (500.0, 1100.0), (300.0, 1100.0)]
-    zones = make_zones([square])
-    problem = PlanProblem(
-        start_xyz_m=np.array([1000.0, 200.0, 300.0]),
-        start_heading_rad=0.0,
-        goal_xyz_m=np.array([1000.0, 1800.0, 300.0]),
-        goal_radius_m=100.0,
-        region_m=(0.0, 0.0, 2000.0, 2000.0),
-        zones=zones,
-        zone_margin_m=30.0,
-        alt_m=300.0,
-        airspeed_mps=12.0,
-        r_safe_m=30.0,
-        bank_max_rad=math.radians(30.0),
-    )
-    p = planner.configured(cfg)
+    problem = _open_field(make_zones([square]))
+    p = planner.configured(cfg or BenchPathsConfig())
     assert p.name == planner.name, "configured() must keep the name"
 
     def once() -> PlanOutcome:
@@ -122,12 +108,28 @@ def check_planner_plans(
     assert np.hypot(*(xyz[-1, :2] - problem.goal_xy_m)) <= problem.goal_radius_m + 1e-6
     lo, hi = np.array(problem.region_m[:2]), np.array(problem.region_m[2:])
     assert np.all(xyz[:, :2] >= lo - 1e-6) and np.all(xyz[:, :2] <= hi + 1e-6), "out of bounds"
-    assert not shapely.LineString(xyz[:, :2]).intersects(shapely.Polygon(square)), (
-        "crosses the zone"
-    )
+    crossed = shapely.LineString(xyz[:, :2]).intersects(shapely.Polygon(square))
+    assert not crossed, "the path crosses the zone"
     assert math.isfinite(out.plan_s) and out.plan_s >= 0.0, "plan_s must be a time"
     if not p.anytime:
         assert np.array_equal(once().xyz_m, xyz), "the same seed must give the same path"
+
+
+def _open_field(zones: object) -> PlanProblem:
+    """2 km x 2 km, from the south edge to a 100 m region near the north edge."""
+    return PlanProblem(
+        start_xyz_m=np.array([1000.0, 200.0, 300.0]),
+        start_heading_rad=0.0,
+        goal_xyz_m=np.array([1000.0, 1800.0, 300.0]),
+        goal_radius_m=100.0,
+        region_m=(0.0, 0.0, 2000.0, 2000.0),
+        zones=zones,
+        zone_margin_m=30.0,
+        alt_m=300.0,
+        airspeed_mps=12.0,
+        r_safe_m=30.0,
+        bank_max_rad=math.radians(30.0),
+    )
 
 
 PLANNERS: Registry[BenchPlanner] = Registry(
