@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 from shapely.geometry import box
 
+from skysurf.agent.messages import FootprintMessage, TargetMessage
 from skysurf.agent.pilot import Pilot, PilotConfig
 from skysurf.cooperation.strategies import MISSION_KINDS, STRATEGIES
 from skysurf.fdm.glider import GliderState
@@ -33,7 +34,7 @@ def test_target_updates_follow_delta_t_and_tau_t():
     updates = []
     for t in range(1, 61):
         cam = CameraObservation(float(t), 280.0, (7,), ((520.0, 510.0),))
-        p._sense_targets(state(float(t)), cam)
+        p.memory.sense_targets(state(float(t)), cam)
         updates.append(p.mission_map_updates(7)[1])
     assert sorted(set(updates)) == [1.0, 11.0, 21.0, 31.0]  # every 10 s, none after tau_t
     assert p.mission_map.monitored_s(7) == 31.0
@@ -45,9 +46,13 @@ def test_shared_mission_updates_merge_into_another_pilots_map():
     a = Pilot(1, PilotConfig(strategy=SHARES_MISSION), POLAR, region, np.random.default_rng(0))
     b = Pilot(2, PilotConfig(strategy=SHARES_MISSION), POLAR, region, np.random.default_rng(1))
     cam = CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),))
-    a._sense_targets(state(5.0), cam)
+    a.memory.sense_targets(state(5.0), cam)
     items = a.take_mission_outbox()
-    assert [i[0] for i in items] == ["fp", "det"] and a.take_mission_outbox() == []
+    assert items == [
+        FootprintMessage(500.0, 500.0, 280.0, 5.0),
+        TargetMessage(7, 520.0, 510.0, 5.0),
+    ]
+    assert a.take_mission_outbox() == []
     assert 7 not in b.mission_map.detected_ids
     idle_before = b.mission_map.idleness_s(10.0).copy()
     b.receive_mission(items, sender=1)
@@ -58,7 +63,7 @@ def test_shared_mission_updates_merge_into_another_pilots_map():
 
 def test_a_pilot_that_does_not_share_sends_nothing():
     p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 2000, 2000), np.random.default_rng(0))
-    p._sense_targets(state(5.0), CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),)))
+    p.memory.sense_targets(state(5.0), CameraObservation(5.0, 280.0, (7,), ((520.0, 510.0),)))
     assert p.take_mission_outbox() == [] and p.take_outbox() == []
 
 
@@ -79,14 +84,14 @@ def test_the_local_decision_weighs_mapped_lifts_with_the_xi_metrics():
     p.lift_map.add(1500.0, 500.0, 0.6, 60.0, t - 400.0, last_entered_s=t - 400.0)
     d, at = p._mapped_lift(_low(t))
     assert p._target_feature == strong and not at and d == pytest.approx(500.0)
-    choice = p.last_lift_choice
+    choice = p.lift_source.last_choice
     assert choice.action == f"lift {strong}" and choice.xi.shape == (3, 5)
     assert choice.dominated.tolist() == [False, False, True]
     assert "status quo 'lift 1'" in choice.reason and near == 1
     p2 = Pilot(1, PilotConfig(), POLAR, region, np.random.default_rng(0))
     only = p2.lift_map.add(900.0, 500.0, 0.6, 60.0, t - 300.0, last_entered_s=t - 300.0)
     p2._mapped_lift(_low(t))
-    assert p2._target_feature == only and not hasattr(p2, "last_lift_choice")
+    assert p2._target_feature == only and p2.lift_source.last_choice is None
 
 
 def test_a_mapped_lift_another_glider_circles_in_at_this_height_is_taken():

@@ -94,7 +94,7 @@ def test_the_floor_still_wins_over_clearance():
 
 
 def test_an_evading_powered_climb_pauses_under_anyone_just_above_and_level_with_a_lower_id():
-    from skysurf.agent.pilot import motor_pause
+    from skysurf.agent.separation import motor_pause
     from skysurf.planning.hwh import Occupant
 
     own = (0.0, 0.0, 300.0)
@@ -116,7 +116,7 @@ def test_an_evading_powered_climb_pauses_under_anyone_just_above_and_level_with_
 def test_of_two_powered_gliders_in_the_band_exactly_one_pauses(dz_m):
     """Glider 3 at 300 m, glider 4 dz above it, 50 m apart: one and only one pauses (both
     pausing sank both on while they dodged each other, zero-knowledge seed 12)."""
-    from skysurf.agent.pilot import motor_pause
+    from skysurf.agent.separation import motor_pause
     from skysurf.planning.hwh import Occupant
 
     g3 = Occupant(0.0, 0.0, 300.0, 0.0, 9.0)

@@ -1,0 +1,48 @@
+"""Energy sensing: the total-energy variometer, the netto it implies, and lift onsets.
+
+Read at the guidance rate from the glider's own state only. While the motor runs, and for a
+few vario time constants after it stops, the motor's energy is not lift: the vario starts
+afresh and the detector stays quiet.
+"""
+
+from __future__ import annotations
+
+import math
+
+from skysurf.fdm.glider import GliderState
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
+
+VARIO_SETTLE_TAUS = 3.0  # vario time constants the lift detector waits after the motor stops
+
+
+class EnergySensor:
+    """The vario and lift detector of one glider, and what they read last."""
+
+    def __init__(self, polar: PolarModel, guidance_hz: int, threshold_mps: float, window_s: float):
+        self.polar = polar
+        self.vario = TotalEnergyVario(sample_hz=guidance_hz)
+        self.detector = LiftDetector(threshold_mps, window_s)
+        self.motor_stopped_s = -math.inf  # when the motor last stopped (vario settling)
+        self.netto_mps = 0.0  # the air mass's vertical speed (positive up; 0 while settling)
+        self.e_ddot_mps2 = 0.0  # the total energy's second derivative (centring)
+        self.lift_onset = False  # the detector fired since the last decision took it
+
+    def update(self, s: GliderState) -> None:
+        """One guidance-rate sample of the vario; netto and the onset flag follow."""
+        if s.throttle > 0.0:
+            # the motor's energy is no lift: the vario says nothing while it runs and starts
+            # afresh once it stops (its filter would otherwise carry the powered climb into
+            # the glide and report it as lift), after settling for a few time constants
+            self.vario.reset()
+            self.motor_stopped_s = s.t_s
+        reading = self.vario.update(s.t_s, s.tas_mps, s.alt_m)
+        e_dot, self.e_ddot_mps2 = reading.e_dot_mps, reading.e_ddot_mps2
+        expected_sink = self.polar.sink_mps_at(s.tas_mps, s.roll_rad)
+        if s.t_s - self.motor_stopped_s < VARIO_SETTLE_TAUS * self.vario.tau_s:
+            self.detector.reset()
+            self.netto_mps = 0.0
+        else:
+            lift = self.detector.update(s.t_s, e_dot + expected_sink)
+            self.netto_mps = lift.netto_mps
+            self.lift_onset = self.lift_onset or lift.onset

@@ -1,0 +1,183 @@
+"""The lift source: which lift a glider heads for, from where its strategy says lift comes.
+
+- `NoLift`: no candidates (the zero-knowledge baseline climbs only in lift it flies into);
+- `MappedLift`: its lift map (its own finds, and with shared maps the others' too), weighed
+  by the local decision of Sec. 4.2;
+- `TruthLift`: every live thermal, handed over by the sim (the oracle bound only).
+
+Each candidate passes the strategy's go / no-go rule (`accepts_lift`) and must be free: a
+lift that cannot be circled clear of the zones, or where another glider circles within the
+stacking band, is no candidate (`blocked`). `find` answers with a `LiftFix` (or None).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass
+
+from skysurf.agent.rules import Thresholds
+from skysurf.agent.traffic import TrafficReport
+from skysurf.cooperation.decision import Criterion
+from skysurf.cooperation.strategies import LiftCandidate, LiftContext, LiftSource, Strategy
+from skysurf.fdm.glider import GliderState
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.guidance.waypoints import distance_m
+from skysurf.maps.lift import LiftMap
+
+LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
+LIFT_CRITERIA = (
+    Criterion("distance_m", benefit=False),
+    Criterion("expected_strength_mps", benefit=True),
+    Criterion("map_confidence", benefit=True),
+)
+
+Blocked = Callable[[float, float, float, float], bool]  # x, y, radius, altitude
+Taken = Callable[[float, float, float], "TrafficReport | None"]  # x, y, altitude
+
+
+@dataclass(frozen=True)
+class LiftFix:
+    """The lift to head for: its distance, whether the glider is there, its map feature and,
+    when the source knows it better than the pilot's guess, its core radius."""
+
+    distance_m: float
+    arrived: bool
+    feature_id: int | None
+    core_radius_m: float | None = None
+
+
+class NoLift:
+    """No lift candidates at all."""
+
+    taken_by: int | None = None
+
+    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+        return None
+
+
+class MappedLift:
+    """Lift from the glider's lift map, within Delta_map and not entered for delta_l."""
+
+    def __init__(
+        self,
+        strategy: Strategy,
+        lift_map: LiftMap,
+        thresholds: Thresholds,
+        polar: PolarModel,
+        blocked: Blocked,
+        taken: Taken,
+    ):
+        self.strategy = strategy
+        self.lift_map = lift_map
+        self.th = thresholds
+        self.polar = polar
+        self.blocked = blocked
+        self.taken = taken
+        self.taken_by: int | None = None  # who circles at the lift this glider gave up
+        self.last_choice = None  # the last local decision between several lifts
+
+    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+        """The lift flown to while `going` (dropped once faded or taken), or else the best
+        candidate of the map."""
+        th = self.th
+        self.taken_by = None
+        if going and target_id is not None:
+            f = self.lift_map.get(target_id)
+            if f is None or self.lift_map.weight(f, s.t_s) <= 0.0:
+                return None
+            taken = self.taken(f.x_m, f.y_m, s.alt_m)
+            if taken is not None:
+                self.taken_by = taken.glider_id
+                return None
+            d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
+            return LiftFix(d, d <= th.arrive_m, target_id)
+        cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
+        cands = [c for c in cands if not self.blocked(c[0].x_m, c[0].y_m, c[0].radius_m, s.alt_m)]
+        if cands:  # the strategy's go / no-go rule
+            accepts = self.strategy.accepts_lift
+            ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th)
+            cands = [c for c in cands if accepts(self._candidate(c, s.t_s), ctx)]
+        if not cands:
+            return None
+        weigh = len(cands) > 1
+        f, d, _w = cands[self._choose(cands, s.t_s)] if weigh else cands[0]
+        return LiftFix(d, d <= th.arrive_m, f.id)
+
+    def _candidate(self, cand, t_s: float) -> LiftCandidate:
+        """A map query's answer (feature, distance, weight) as the go / no-go rule's."""
+        f, d, _w = cand
+        return LiftCandidate(
+            f.x_m, f.y_m, f.radius_m, d, self.lift_map.expected_strength_mps(f, t_s)
+        )
+
+    def _choose(self, cands, t_s: float) -> int:
+        """The local decision of Sec. 4.2 between mapped lifts: the decision matrix (distance,
+        expected strength, map confidence), the nearest as the status quo, Xi_1..Xi_5."""
+        from skysurf.cooperation.decision import DecisionMatrix, choose
+
+        rows = [
+            (d, self.lift_map.expected_strength_mps(f, t_s), w) for f, d, w in cands[:LIFT_CHOICES]
+        ]
+        matrix = DecisionMatrix(
+            tuple(f"lift {f.id}" for f, _, _ in cands[:LIFT_CHOICES]), LIFT_CRITERIA, rows, 0
+        )
+        self.last_choice = choose(matrix)
+        return self.last_choice.index
+
+
+class TruthLift:
+    """The oracle's lift: the live thermal with the best climb it can reach while it lives,
+    kept in the lift map (as the one feature it flies to) so guidance can fly to it."""
+
+    taken_by: int | None = None
+
+    def __init__(
+        self,
+        strategy: Strategy,
+        lift_map: LiftMap,
+        thresholds: Thresholds,
+        polar: PolarModel,
+        blocked: Blocked,
+    ):
+        self.strategy = strategy
+        self.lift_map = lift_map
+        self.th = thresholds
+        self.polar = polar
+        self.blocked = blocked
+        self.truth: tuple = ()  # (x, y, radius, strength now, remaining s) per live thermal
+
+    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+        accepts = self.strategy.accepts_lift
+        ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, self.th)
+        best, best_d, best_w = None, None, -1.0
+        for x, y, radius, strength, remaining in self.truth:
+            d = distance_m((s.x_m, s.y_m), (x, y))
+            if not accepts(LiftCandidate(x, y, radius, d, strength, remaining), ctx):
+                continue
+            if self.blocked(x, y, radius, s.alt_m):
+                continue
+            if strength > best_w:
+                best, best_d, best_w = (x, y, radius, strength), d, strength
+        if best is None:
+            return None
+        if target_id is not None and self.lift_map.get(target_id) is not None:
+            self.lift_map.remove(target_id)
+        x, y, radius, strength = best
+        fid = self.lift_map.add(x, y, strength, radius, s.t_s)
+        return LiftFix(best_d, best_d <= self.th.arrive_m, fid, radius)
+
+
+def lift_source_for(
+    strategy: Strategy,
+    lift_map: LiftMap,
+    thresholds: Thresholds,
+    polar: PolarModel,
+    blocked: Blocked,
+    taken: Taken,
+) -> NoLift | MappedLift | TruthLift:
+    """The lift source the strategy names."""
+    if strategy.lift_source is LiftSource.TRUTH:
+        return TruthLift(strategy, lift_map, thresholds, polar, blocked)
+    if strategy.lift_source is LiftSource.NONE:
+        return NoLift()
+    return MappedLift(strategy, lift_map, thresholds, polar, blocked, taken)

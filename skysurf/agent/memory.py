@@ -1,0 +1,116 @@
+"""Mission memory: a glider's maps (lift, lift probability, mission), the targets it has
+seen, and the messages it keeps for and takes from the others.
+
+What is kept and shared is the strategy's choice (`keeps_maps`, `shares`); how a camera
+sighting or a message enters the maps is Alg. 1's (lines 11-13) and the same for all.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from skysurf.agent.messages import FootprintMessage, LiftMessage, TargetMessage
+from skysurf.cooperation.strategies import MessageKind, Strategy
+from skysurf.fdm.glider import GliderState
+from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
+from skysurf.maps.lift import LiftMap
+
+MissionMessage = TargetMessage | FootprintMessage
+
+
+class MissionMemory:
+    """The maps and message queues of one glider."""
+
+    def __init__(
+        self,
+        strategy: Strategy,
+        bounds: tuple[float, float, float, float],
+        *,
+        grid_cell_m: float,
+        c_max_s: float,
+        tau_t_s: float,
+        delta_t_s: float,
+    ):
+        self.strategy = strategy
+        self.tau_t_s = tau_t_s  # a target is monitored for tau_t after its first detection
+        self.delta_t_s = delta_t_s  # and its map entry is refreshed at most every delta_t
+        self.grid = Grid(bounds, grid_cell_m)
+        self.lift_map = LiftMap(c_max_s=c_max_s)
+        self.lift_prob = LiftProbabilityGrid(self.grid)
+        self.mission_map = MissionMap(self.grid)
+        self.target_times: dict[int, tuple[float, float]] = {}  # first sighting, last update
+        self._lift_out: list[int] = []  # lift feature ids to share at the next decision tick
+        self._mission_out: list[MissionMessage] = []
+
+    # ---- lift ----------------------------------------------------------------------
+    def record_lift(self, x_m: float, y_m: float, t_s: float) -> None:
+        """Lift met here (the probability grid of exploration), if this glider keeps maps."""
+        if self.strategy.keeps_maps:
+            self.lift_prob.record_lift(x_m, y_m, t_s)
+
+    def share_lift(self, feature_id: int) -> None:
+        """Queue a lift feature for the others, if the strategy shares lift."""
+        if MessageKind.LIFT in self.strategy.shares:
+            self._lift_out.append(feature_id)
+
+    def take_lift_messages(self) -> list[LiftMessage]:
+        """The queued lift features as they are now, each once (the queue is emptied)."""
+        out = [
+            LiftMessage(f) for fid in dict.fromkeys(self._lift_out) if (f := self.lift_map.get(fid))
+        ]
+        self._lift_out.clear()
+        return out
+
+    def receive_lift(self, message: LiftMessage, t_s: float, sender: int) -> None:
+        """A lift feature another glider shared, merged into this glider's own map."""
+        if self.strategy.keeps_maps:
+            f = message.feature
+            self.lift_map.add_feature(f, t_s, sender=str(sender))
+            self.lift_prob.record_lift(f.x_m, f.y_m, t_s)
+
+    # ---- targets and coverage ------------------------------------------------------
+    def sense_targets(self, s: GliderState, camera) -> None:
+        """Record what the camera saw in the mission map, with Alg. 1's rules (lines 11-13):
+        a target in view updates the map when at least delta_t has passed since its last
+        update and at most tau_t since it was first detected (a new target always does)."""
+        self.mission_map.record_footprint(s.x_m, s.y_m, camera.radius_m, s.t_s)
+        t = s.t_s
+        shares = self.strategy.shares
+        if MessageKind.FOOTPRINT in shares:
+            self._mission_out.append(FootprintMessage(s.x_m, s.y_m, camera.radius_m, t))
+        for tid, (x, y) in zip(camera.target_ids, camera.positions, strict=True):
+            first, last = self.target_times.get(tid, (None, None))
+            if first is None:
+                self.target_times[tid] = (t, t)
+                self.mission_map.record_detection(tid, x, y, t, 1.0)
+                if MessageKind.TARGET in shares:
+                    self._mission_out.append(TargetMessage(tid, x, y, t))
+            elif t - last >= self.delta_t_s and t - first <= self.tau_t_s:
+                self.target_times[tid] = (first, t)
+                self.mission_map.record_detection(tid, x, y, t, t - last)
+
+    def take_mission_messages(self) -> list[MissionMessage]:
+        """Detections and footprints to broadcast now; the queue is emptied."""
+        out, self._mission_out = self._mission_out, []
+        return out
+
+    def receive_mission(self, messages: list[MissionMessage]) -> None:
+        """Another glider's detections and footprints: its targets count as known here and
+        its footprints reset the idleness it covered."""
+        for m in messages:
+            if isinstance(m, TargetMessage):
+                if m.target_id not in self.target_times:
+                    self.target_times[m.target_id] = (m.t_s, m.t_s)
+                    self.mission_map.record_detection(m.target_id, m.x_m, m.y_m, m.t_s, 0.0)
+            else:
+                self.mission_map.record_footprint(m.x_m, m.y_m, m.radius_m, m.t_s)
+
+    def priority(self, t_s: float) -> np.ndarray:
+        """The exploration priority over the grid (uniform without maps)."""
+        if not self.strategy.keeps_maps:
+            return np.ones(self.grid.shape)
+        return priority_map(
+            self.lift_prob.probability(t_s),
+            self.mission_map.target_likelihood(t_s),
+            self.mission_map.idleness_s(t_s),
+        )
