@@ -53,6 +53,47 @@ class MissionMemory:
         if MessageKind.LIFT in self.strategy.shares:
             self._lift_out.append(feature_id)
 
+    def first_turn_done(
+        self, x_m: float, y_m: float, w_c_mps: float | None, radius_m: float, t_s: float, kept: bool
+    ) -> int | None:
+        """An evaluation orbit ended: map the lift met at its core estimate with the climb
+        measured (0 if too short to tell). Lift kept (exploited or chased) is marked entered
+        and shared; lift left is held off. Returns the feature id (None if not mapped)."""
+        lift_map = self.lift_map
+        fid = lift_map.add(x_m, y_m, w_c_mps if w_c_mps is not None else 0.0, radius_m, t_s)
+        self.record_lift(x_m, y_m, t_s)
+        if fid is not None and kept:
+            self.share_lift(fid)  # share where lift was met and kept
+            lift_map.mark_entered(fid, t_s)
+        elif fid is not None:
+            lift_map.mark_rejected(fid, t_s)
+        return fid
+
+    def climb_done(
+        self,
+        feature_id: int | None,
+        x_m: float,
+        y_m: float,
+        climb_mps: float,
+        radius_m: float,
+        t_s: float,
+    ) -> int | None:
+        """A climb ended: its measured strength updates the lift's feature (mapped afresh
+        here if it faded meanwhile) and is shared. Returns the feature id."""
+        lift_map, fid = self.lift_map, feature_id
+        if fid is not None and lift_map.get(fid) is not None:
+            lift_map.update_strength(fid, climb_mps, t_s)
+            lift_map.mark_entered(fid, t_s)
+        else:
+            # a climb longer than c_max outlives its map entry (Eq. decay ages features
+            # from their first sighting): the thermal is still here, so map it afresh
+            fid = lift_map.add(x_m, y_m, climb_mps, radius_m, t_s)
+            if fid is not None:
+                lift_map.mark_entered(fid, t_s)
+        if fid is not None:
+            self.share_lift(fid)  # the climb's measured strength
+        return fid
+
     def take_lift_messages(self) -> list[LiftMessage]:
         """The queued lift features as they are now, each once (the queue is emptied)."""
         out = [

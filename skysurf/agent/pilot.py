@@ -18,23 +18,23 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable
-from dataclasses import dataclass, field
 from typing import ClassVar, NamedTuple
 
 import numpy as np
 from shapely import contains_xy, prepare
 from shapely.geometry import Polygon
 
+from skysurf.agent.config import PilotConfig
 from skysurf.agent.energy import EnergySensor
 from skysurf.agent.lift_source import lift_source_for
 from skysurf.agent.memory import MissionMemory, MissionMessage
 from skysurf.agent.messages import LiftMessage
-from skysurf.agent.rules import Situation, Thresholds, next_state
+from skysurf.agent.orbit import Orbit, orbit_heading
+from skysurf.agent.rules import Situation, next_state
 from skysurf.agent.separation import SeparationGuard, Zones, turn_rate_rad_s
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
 from skysurf.agent.tasking import TASK_CYCLE, Tasking
 from skysurf.agent.traffic import (
-    StackingRules,
     TrafficReport,
     crowded,
     crowded_circling,
@@ -42,15 +42,15 @@ from skysurf.agent.traffic import (
 )
 from skysurf.autopilot.autopilot import Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
-from skysurf.cooperation.strategies import STRATEGIES, LiftSource, SpeedContext, Strategy
+from skysurf.cooperation.strategies import LiftSource, SpeedContext
 from skysurf.fdm.glider import GliderState
 from skysurf.guidance.centring import CentringLaw, circling_radius_m, turn_radius_m
 from skysurf.guidance.polar_model import PolarModel
-from skysurf.guidance.waypoints import Route, bearing_rad, distance_m
+from skysurf.guidance.waypoints import Route, bearing_rad
 from skysurf.maps.grids import MissionMap
 from skysurf.maps.lift import LiftMap
-from skysurf.planning.coverage import SweepRule, swath_width_m
-from skysurf.planning.hwh import Hop, HwHConfig, ZoneMap
+from skysurf.planning.coverage import swath_width_m
+from skysurf.planning.hwh import Hop
 
 __all__ = ["HEADING_STATES", "TASK_CYCLE", "Command", "Pilot", "PilotConfig"]
 
@@ -67,41 +67,6 @@ HEADING_STATES = frozenset(
 )
 
 
-@dataclass(frozen=True)
-class PilotConfig:
-    """Everything the pilot is told before the mission (SI)."""
-
-    thresholds: Thresholds = field(default_factory=Thresholds)
-    guidance_hz: int = 10
-    # what the glider keeps, shares, heads for and how fast it searches
-    strategy: Strategy = field(default_factory=lambda: STRATEGIES["non-cooperative"])
-    circle_bank_rad: float = math.radians(30.0)
-    climb_airspeed_mps: float = 11.0
-    macready_mps: float = 0.5
-    c_max_s: float = 600.0
-    lift_threshold_mps: float = 0.3
-    lift_window_s: float = 2.0
-    camera_fov_deg: float = 60.0
-    sweep_rule: SweepRule = "min_width"  # Alg. 2's sweep edge (planning.sweep_edge_angle)
-    q_u_m: float = 1000.0
-    grid_cell_m: float = 200.0
-    thermal_radius_guess_m: float = 75.0
-    # a searching orbit circles the mapped centre at this fraction of the lift's radius (inside
-    # the core, where the updraft is; never tighter than a turn at the circling bank)
-    searching_radius_frac: float = 0.5
-    roi_margin_m: float = 0.0
-    roi_safe_margin_m: float = 200.0
-    waypoint_inset_m: float = 60.0  # waypoints lie this far inside the RoI (turns stay in)
-    explore_points: int = 6
-    tau_t_s: float = 30.0  # a target is monitored for tau_t after its first detection
-    delta_t_s: float = 10.0  # and its map entry is refreshed at most every delta_t
-    stacking: StackingRules = field(default_factory=StackingRules)  # R_safe in thermals
-    no_fly: tuple[Polygon, ...] = ()  # known no-fly zones (published airspace)
-    zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone (2 R_safe)
-    hwh: HwHConfig | None = None  # the HwH planner between waypoints (None: fly straight)
-    zone_map: ZoneMap | None = None  # the same zones for HwH's queries
-
-
 class Command(NamedTuple):
     """What guidance asks of the autopilot this tick."""
 
@@ -114,23 +79,6 @@ def _heading_command(mode: FlightMode, airspeed_mps: float, heading_rad: float) 
     return Command(
         mode, LateralMode.HEADING, Setpoints(airspeed_mps=airspeed_mps, heading_rad=heading_rad)
     )
-
-
-@dataclass
-class _Orbit:
-    """Book-keeping of a circling state: heading turned, climb and lift samples."""
-
-    start_t_s: float
-    start_alt_m: float
-    last_heading_rad: float
-    centre_xy: tuple[float, float]
-    radius_m: float = 0.0  # a searching orbit's radius
-    turned_rad: float = 0.0
-    samples: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, netto
-
-    @property
-    def complete(self) -> bool:
-        return abs(self.turned_rad) >= 2.0 * math.pi
 
 
 class Pilot:
@@ -202,7 +150,7 @@ class Pilot:
         )
         self.traffic: list[TrafficReport] = []  # the others' broadcast states, last tick
         self._alt_history: deque[float] = deque(maxlen=int(cfg.thresholds.weak_window_s) + 1)
-        self._orbit: _Orbit | None = None
+        self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
         self._core_radius_m = cfg.thermal_radius_guess_m
         self._inside = region.buffer(-cfg.roi_margin_m) if cfg.roi_margin_m else region
@@ -283,11 +231,7 @@ class Pilot:
         """Sense (vario), track the orbit, and return the autopilot command for this tick."""
         self.energy.update(s)
         if self._orbit is not None:
-            o = self._orbit
-            d = (s.heading_rad - o.last_heading_rad + math.pi) % (2 * math.pi) - math.pi
-            o.turned_rad += d
-            o.last_heading_rad = s.heading_rad
-            o.samples.append((s.x_m, s.y_m, self.energy.netto_mps))
+            self._orbit.track(s, self.energy.netto_mps)
         return self._COMMANDS[self.state](self, s)
 
     def _cmd_engine(self, s: GliderState) -> Command:
@@ -337,7 +281,6 @@ class Pilot:
         """Navigation: glide to the route's next waypoint (or the mapped lift) at the
         strategy's search speed; back inside the RoI via the route (inside by construction)."""
         st, pos, hop = self.state, (s.x_m, s.y_m), self.guard.hop
-        f = None
         if st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
             target = (f.x_m, f.y_m) if f is not None else self._centroid
@@ -366,11 +309,7 @@ class Pilot:
     }
 
     def _orbit_heading(self, pos, centre, radius_m) -> float:
-        """Heading that follows a circle of radius_m around centre in the turn direction."""
-        radial = bearing_rad(centre, pos)
-        tangent = radial + self.turn_direction * math.pi / 2
-        err = (distance_m(centre, pos) - radius_m) / radius_m
-        return (tangent + self.turn_direction * math.atan(1.5 * err)) % (2 * math.pi)
+        return orbit_heading(pos, centre, radius_m, self.turn_direction)
 
     # ---- decisions (decision rate) -----------------------------------------------------
     def decide(self, s: GliderState, camera=None) -> list[Transition]:
@@ -524,55 +463,32 @@ class Pilot:
         self.lift_source.truth = thermals
 
     def _orbit_w_c(self, s: GliderState) -> float | None:
-        o = self._orbit
-        if o is None or s.t_s - o.start_t_s < 5.0:
-            return None
-        return (s.alt_m - o.start_alt_m) / (s.t_s - o.start_t_s)
+        return self._orbit.climb_mps(s) if self._orbit is not None else None
 
     def _on_leave(self, s: GliderState, to: SoarState) -> None:
         """Book-keeping when leaving a state: evaluate a first turn, update the lift map."""
-        lift_map, kept = self.lift_map, to in (SoarState.EXPLOIT, SoarState.CHASE_LIFT)
+        memory, kept = self.memory, to in (SoarState.EXPLOIT, SoarState.CHASE_LIFT)
         if self.state is SoarState.FIRST_TURN and self._orbit is not None:
             w_c = self._orbit_w_c(s)
             x, y = self._core_estimate(s)
-            fid = lift_map.add(x, y, w_c if w_c is not None else 0.0, self._core_radius_m, s.t_s)
-            self.memory.record_lift(x, y, s.t_s)
+            fid = memory.first_turn_done(x, y, w_c, self._core_radius_m, s.t_s, kept)
             if fid is not None and kept:
-                self.memory.share_lift(fid)  # share where lift was met and kept
-                lift_map.mark_entered(fid, s.t_s)
                 self._target_feature = fid
-            elif fid is not None:
-                lift_map.mark_rejected(fid, s.t_s)
         if self.state is SoarState.EXPLOIT:
             climb, _ = self._climb_avg()
-            fid = self._target_feature
-            if fid is not None and lift_map.get(fid) is not None:
-                lift_map.update_strength(fid, climb, s.t_s)
-                lift_map.mark_entered(fid, s.t_s)
-            else:
-                # a climb longer than c_max outlives its map entry (Eq. decay ages features
-                # from their first sighting): the thermal is still here, so map it afresh
-                fid = lift_map.add(s.x_m, s.y_m, climb, self._core_radius_m, s.t_s)
-                if fid is not None:
-                    lift_map.mark_entered(fid, s.t_s)
-            self._target_feature = fid
-            if fid is not None:
-                self.memory.share_lift(fid)  # the climb's measured strength
+            self._target_feature = memory.climb_done(
+                self._target_feature, s.x_m, s.y_m, climb, self._core_radius_m, s.t_s
+            )
         fid = self._target_feature
         searched = self.state is SoarState.SEARCHING_ORBIT and fid is not None
-        if searched and lift_map.get(fid) is not None:
-            lift_map.mark_rejected(fid, s.t_s)
+        if searched and self.lift_map.get(fid) is not None:
+            self.lift_map.mark_rejected(fid, s.t_s)  # the lift was not where it was mapped
         if to in NAVIGATION and to is not SoarState.GO_TO_MAPPED_LIFT:
             self._target_feature = None
 
     def _core_estimate(self, s: GliderState) -> tuple[float, float]:
-        """Netto-weighted centroid of the evaluation orbit's positive-lift samples."""
-        o = self._orbit
-        pts = [(x, y, w) for x, y, w in (o.samples if o else []) if w > 0]
-        if not pts:
-            return o.centre_xy if o else (s.x_m, s.y_m)
-        wsum = sum(w for *_, w in pts)
-        return (sum(x * w for x, _, w in pts) / wsum, sum(y * w for _, y, w in pts) / wsum)
+        """Where the evaluation orbit felt the lift (here, without an orbit)."""
+        return self._orbit.core_xy() if self._orbit is not None else (s.x_m, s.y_m)
 
     def _switch(self, s: GliderState, to: SoarState, reason: str) -> None:
         if to is self.state:
@@ -601,7 +517,7 @@ class Pilot:
                     self.cfg.searching_radius_frac * radius,
                     turn_radius_m(v, self.cfg.circle_bank_rad),
                 )
-                self._orbit = _Orbit(s.t_s, s.alt_m, s.heading_rad, centre, orbit_m)
+                self._orbit = Orbit(s.t_s, s.alt_m, s.heading_rad, centre, orbit_m)
         else:
             self._orbit = None
         self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
+from skysurf.cooperation.strategies import STRATEGIES, campaign_strategies
 from skysurf.experiments.campaign import (
     EXECUTORS,
     CampaignSpec,
@@ -20,7 +21,12 @@ def register(sub) -> None:
     cam = sub.add_parser("campaign", help="strategies x fleet sizes x seeds as independent runs")
     cam.add_argument("scenario", help="scenario TOML file")
     cam.add_argument("--gliders", default=None, help="fleet sizes, e.g. 2-6 or 2,4")
-    cam.add_argument("--strategies", default=None, help="all, or a comma-separated list")
+    cam.add_argument(
+        "--strategies",
+        default=None,
+        help=f"all (the campaign's: {', '.join(campaign_strategies())}), or a comma-separated "
+        f"list of: {', '.join(STRATEGIES.names())}",
+    )
     cam.add_argument("--seeds", type=int, default=None, help="seeds 1..N per cell")
     cam.add_argument("--duration-h", type=float, default=None, help="mission length in hours")
     cam.add_argument("--out", metavar="DIR", default=None, help="campaign folder")

@@ -5,13 +5,14 @@ from __future__ import annotations
 import argparse
 
 from skysurf.cli._common import load, say
+from skysurf.cooperation.strategies import STRATEGIES
 
 
 def register(sub) -> None:
     run = sub.add_parser("run", help="fly a scenario (default: the paper area, 4 gliders, 1 h)")
     run.add_argument("scenario", nargs="?", default=None, help="scenario TOML file")
     run.add_argument("--gliders", type=int, default=None, help="number of gliders")
-    run.add_argument("--strategy", default=None, help="strategy name")
+    run.add_argument("--strategy", default=None, help=f"one of: {', '.join(STRATEGIES.names())}")
     run.add_argument("--seed", type=int, default=None, help="scenario seed")
     run.add_argument("--duration-h", type=float, default=None, help="mission length in hours")
     run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")

@@ -315,13 +315,18 @@ def test_mission_sharing_delivers_detections_within_radio_range():
     the targets its peers detected."""
     from dataclasses import replace
 
-    m = Mission(scenario_with(load_scenario(SCEN / "quick.toml"), duration_h=0.25, seed=3))
-    from skysurf.cooperation.strategies import MISSION_KINDS
+    from skysurf.cooperation.strategies import MISSION_KINDS, STRATEGIES, register_strategy
 
-    m.strategy = replace(m.strategy, shares=m.strategy.shares | MISSION_KINDS)
-    for gr in m.runs:
-        gr.pilot.cfg = replace(gr.pilot.cfg, strategy=m.strategy)
-    r = m.run()
+    sharing = replace(
+        STRATEGIES["non-cooperative"], name="test-shares-mission", shares=MISSION_KINDS
+    )
+    register_strategy(sharing)
+    try:
+        quick = load_scenario(SCEN / "quick.toml")
+        m = Mission(scenario_with(quick, duration_h=0.25, seed=3, strategy=sharing.name))
+        r = m.run()
+    finally:
+        STRATEGIES.unregister(sharing.name)
     det = r.frames["detections"]
     own = {g: set(det[det.glider_id == g].target_id) for g in (1, 2)}
     known = {g: set(m.runs[g - 1].pilot.mission_map.detected_ids) for g in (1, 2)}

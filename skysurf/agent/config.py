@@ -1,0 +1,49 @@
+"""What a pilot is told before the mission: its thresholds, strategy and airframe numbers."""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass, field
+
+from shapely.geometry import Polygon
+
+from skysurf.agent.rules import Thresholds
+from skysurf.agent.traffic import StackingRules
+from skysurf.cooperation.strategies import STRATEGIES, Strategy
+from skysurf.planning.coverage import SweepRule
+from skysurf.planning.hwh import HwHConfig, ZoneMap
+
+
+@dataclass(frozen=True)
+class PilotConfig:
+    """Everything the pilot is told before the mission (SI)."""
+
+    thresholds: Thresholds = field(default_factory=Thresholds)
+    guidance_hz: int = 10
+    # what the glider keeps, shares, heads for and how fast it searches
+    strategy: Strategy = field(default_factory=lambda: STRATEGIES["non-cooperative"])
+    circle_bank_rad: float = math.radians(30.0)
+    climb_airspeed_mps: float = 11.0
+    macready_mps: float = 0.5
+    c_max_s: float = 600.0
+    lift_threshold_mps: float = 0.3
+    lift_window_s: float = 2.0
+    camera_fov_deg: float = 60.0
+    sweep_rule: SweepRule = "min_width"  # Alg. 2's sweep edge (planning.sweep_edge_angle)
+    q_u_m: float = 1000.0
+    grid_cell_m: float = 200.0
+    thermal_radius_guess_m: float = 75.0
+    # a searching orbit circles the mapped centre at this fraction of the lift's radius (inside
+    # the core, where the updraft is; never tighter than a turn at the circling bank)
+    searching_radius_frac: float = 0.5
+    roi_margin_m: float = 0.0
+    roi_safe_margin_m: float = 200.0
+    waypoint_inset_m: float = 60.0  # waypoints lie this far inside the RoI (turns stay in)
+    explore_points: int = 6
+    tau_t_s: float = 30.0  # a target is monitored for tau_t after its first detection
+    delta_t_s: float = 10.0  # and its map entry is refreshed at most every delta_t
+    stacking: StackingRules = field(default_factory=StackingRules)  # R_safe in thermals
+    no_fly: tuple[Polygon, ...] = ()  # known no-fly zones (published airspace)
+    zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone (2 R_safe)
+    hwh: HwHConfig | None = None  # the HwH planner between waypoints (None: fly straight)
+    zone_map: ZoneMap | None = None  # the same zones for HwH's queries
