@@ -75,12 +75,12 @@ def main() -> None:
     result = mission.run(interleave)
     total = time.perf_counter() - t0
     mission_s = total - state["inside_s"]
-    steps = result.summary["fdm_steps"]
+    steps = result.summary.fdm_steps
     # scale the bare time to the mission's exact step count (the last partial chunk)
     bare_s = bare.wall_s * steps / max(bare.steps, 1)
     print(
         f"mission: {args.gliders} gliders, {args.hours:g} h, {sc.strategy}, {steps} glider-steps, "
-        f"status {result.summary['status']}"
+        f"status {result.summary.status}"
     )
     print(f"mission wall      : {mission_s:7.2f} s  ({steps / mission_s:8.0f} glider-steps/s)")
     print(

@@ -43,7 +43,16 @@ STRATEGIES = (
 
 # JSON keys that legitimately differ between two flights of the same run
 IGNORED_KEYS = frozenset(
-    {"skysurf", "git_commit", "started_utc", "finished_utc", "wall_s", "aircraft", "version"}
+    {
+        "skysurf",
+        "git_commit",
+        "started_utc",
+        "finished_utc",
+        "wall_s",
+        "aircraft",
+        "version",
+        "schema_version",
+    }
 )
 
 

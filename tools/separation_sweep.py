@@ -25,13 +25,13 @@ def _fly(args: tuple[str, str, int]) -> dict:
     path, strategy, seed = args
     sc = scenario_with(load_scenario(path), strategy=strategy, seed=seed)
     r = Mission(sc).run()
-    c = r.summary["constraints"]
+    c = r.summary.constraints
     return {
         "strategy": strategy,
         "seed": seed,
-        "min_sep_m": c["min_separation_m"],
-        "encounters_below_r_safe": c["separation_violations"],
-        "no_fly_s": c["no_fly_glider_s"],
+        "min_sep_m": c.min_separation_m,
+        "encounters_below_r_safe": c.separation_violations,
+        "no_fly_s": c.no_fly_glider_s,
         "r_safe_m": sc.soaring.r_safe_m,
     }
 

@@ -58,7 +58,7 @@ from skysurf.experiments.tables import (
     summary_frame,
     write_tables,
 )
-from skysurf.sim.recorder import write_atomic_bytes
+from skysurf.runfolder.atomic import write_atomic
 
 __all__ = [
     "CAMPAIGN_FIGURES",
@@ -734,6 +734,6 @@ def write_campaign_report(campaign_dir: str | Path) -> Path:
         figures.append((spec, save_figure(fig, out / f"{spec.stem}.png")))
         fig.clear()
     page = campaign_page(data, figures, out)
-    write_atomic_bytes(out / "report.md", render_markdown(page).encode("utf-8"))
-    write_atomic_bytes(out / "report.html", render_html(page).encode("utf-8"))
+    write_atomic(out / "report.md", render_markdown(page).encode("utf-8"))
+    write_atomic(out / "report.html", render_html(page).encode("utf-8"))
     return out / "report.md"

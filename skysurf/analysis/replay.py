@@ -59,7 +59,7 @@ from skysurf.config.loader import load_scenario
 from skysurf.config.scenario import Scenario
 from skysurf.errors import InputError
 from skysurf.geo import GeodeticOrigin
-from skysurf.sim.recorder import write_atomic_bytes
+from skysurf.runfolder.atomic import write_atomic
 from skysurf.world.thermals import lifecycle_tau
 
 __all__ = [
@@ -486,7 +486,7 @@ def write_acmi(run_dir: str | Path, *, frame_s: float | None = None) -> Path:
     ]
     text = "\n".join(head + frames.render()) + "\n"
     out = run.folder / ACMI_NAME
-    write_atomic_bytes(out, text.encode("utf-8"))
+    write_atomic(out, text.encode("utf-8"))
     return out
 
 
@@ -747,5 +747,5 @@ def write_kml(run_dir: str | Path) -> Path:
     ET.indent(root, space=" ")
     data = ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
     out = run.folder / KML_NAME
-    write_atomic_bytes(out, data)
+    write_atomic(out, data)
     return out

@@ -23,7 +23,7 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from skysurf.analysis.plots import FIGURES, FigureSpec, RunData, load_run
-from skysurf.sim.recorder import write_atomic_bytes
+from skysurf.runfolder.atomic import write_atomic
 
 __all__ = [
     "REPORT_DIR",
@@ -306,6 +306,6 @@ def write_report(run_dir: str | Path) -> Path:
     out = Path(run_dir) / REPORT_DIR
     figures = write_figures(run, out)
     page = run_page(run, figures, out)
-    write_atomic_bytes(out / "report.md", render_markdown(page).encode("utf-8"))
-    write_atomic_bytes(out / "report.html", render_html(page).encode("utf-8"))
+    write_atomic(out / "report.md", render_markdown(page).encode("utf-8"))
+    write_atomic(out / "report.html", render_html(page).encode("utf-8"))
     return out / "report.md"

@@ -52,7 +52,7 @@ def _check(args: argparse.Namespace) -> None:
 def cmd(args: argparse.Namespace) -> int:
     from skysurf.fdm.airframe import resolve_airframe
     from skysurf.fdm.quiet import console
-    from skysurf.sim.recorder import write_json, write_parquet
+    from skysurf.runfolder.atomic import write_atomic, write_json
     from skysurf.tuning.gains_io import write_gains
     from skysurf.tuning.plots import plot_before_after
     from skysurf.tuning.problem import TuningProblem
@@ -82,7 +82,7 @@ def cmd(args: argparse.Namespace) -> int:
         "steps_ok": result.steps_ok,
     }
     write_gains(out / "gains.toml", result.best_gains, provenance)
-    write_parquet(out / "history.parquet", result.to_pandas())
+    write_atomic(out / "history.parquet", result.to_pandas())
     plot_before_after(
         HELD_OUT,
         before,

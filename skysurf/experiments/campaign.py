@@ -41,6 +41,12 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TYPE_CHECKING
+
+from skysurf.runfolder import names, write_atomic, write_json
+
+if TYPE_CHECKING:
+    from skysurf.runfolder import Summary
 
 __all__ = [
     "EXECUTORS",
@@ -69,7 +75,6 @@ THREAD_ENV = (
 """Environment variables pinned to 1 in every worker (one run per core, no oversubscription)."""
 
 _NAME_RE = re.compile(r"^[A-Za-z0-9][A-Za-z0-9._-]*$")
-_SUMMARY = "summary.json"
 _ERROR = "error.json"
 _SOURCE = "command line"
 
@@ -261,29 +266,35 @@ class RunRecord:
     resumed: bool = False
 
     @classmethod
-    def from_summary(cls, task: RunTask, summary: dict, **extra) -> RunRecord:
-        scalars = {k: v for k, v in summary.items() if k != "gliders"}
-        for k, v in extra.items():
-            scalars.setdefault(k, v)
+    def from_summary(
+        cls, task: RunTask, summary: Summary, *, targets_seen_by_several: int | None
+    ) -> RunRecord:
+        """A run's record from its summary and its count of targets seen by several gliders
+        (``runfolder.targets_seen_by_several``)."""
+        scalars = summary.scalars()
+        scalars["constraints"] = summary.to_dict()["constraints"]
+        scalars["targets_seen_by_several"] = targets_seen_by_several
+        gliders = summary.to_dict()["gliders"]
         return cls(
             task.run_id,
             task.strategy,
             task.n_gliders,
             task.seed,
-            str(summary.get("status", "ok")),
-            float(summary.get("wall_s", math.nan)),
+            str(summary.status),
+            float(summary.wall_s),
             scalars,
-            [dict(g) for g in summary.get("gliders", [])],
+            gliders,
         )
 
     @classmethod
     def from_folder(cls, task: RunTask) -> RunRecord:
-        """A finished run read back from its folder (summary.json, detections.parquet)."""
-        summary = json.loads((task.run_dir / _SUMMARY).read_text(encoding="utf-8"))
-        extra = {}
-        if "targets_seen_by_several" not in summary:
-            extra["targets_seen_by_several"] = _seen_by_several_from_folder(task.run_dir)
-        rec = cls.from_summary(task, summary, **extra)
+        """A finished run read back from its folder."""
+        from skysurf.runfolder import RunFolder
+
+        run = RunFolder.open(task.run_dir)
+        rec = cls.from_summary(
+            task, run.summary, targets_seen_by_several=run.targets_seen_by_several
+        )
         rec.resumed = True
         return rec
 
@@ -327,17 +338,6 @@ class RunRecord:
         return rows
 
 
-def _seen_by_several_from_folder(run_dir: Path) -> int | None:
-    path = run_dir / "detections.parquet"
-    if not path.is_file():
-        return None
-    import pandas as pd
-
-    from skysurf.analysis.metrics import targets_seen_by_several
-
-    return len(targets_seen_by_several(pd.read_parquet(path)))
-
-
 # --------------------------------------------------------------------------------------------
 # The worker
 # --------------------------------------------------------------------------------------------
@@ -373,8 +373,8 @@ def run_one(task: RunTask) -> RunRecord:
     limit_threads()
     t0 = time.perf_counter()
     try:
-        from skysurf.analysis.metrics import targets_seen_by_several
         from skysurf.config.loader import dump_scenario, load_scenario, scenario_with
+        from skysurf.runfolder import targets_seen_by_several
         from skysurf.sim.mission import Mission
         from skysurf.sim.run import write_run
 
@@ -392,7 +392,7 @@ def run_one(task: RunTask) -> RunRecord:
         started = datetime.now(UTC)
         mission = Mission(scenario, task.scenario_path)
         result = mission.run()
-        several = len(targets_seen_by_several(result.frames["detections"]))
+        several = targets_seen_by_several(result.frames[names.table_name(names.DETECTIONS)])
         write_run(mission, result, task.run_dir, dump_scenario(scenario), started)
         return RunRecord.from_summary(task, result.summary, targets_seen_by_several=several)
     except Exception as exc:
@@ -400,7 +400,7 @@ def run_one(task: RunTask) -> RunRecord:
         wall_s = time.perf_counter() - t0
         with contextlib.suppress(OSError):
             task.run_dir.mkdir(parents=True, exist_ok=True)
-            _write_json(
+            write_json(
                 task.run_dir / _ERROR,
                 {"run_id": task.run_id, "error": message, "traceback": traceback.format_exc()},
             )
@@ -410,18 +410,6 @@ def run_one(task: RunTask) -> RunRecord:
 # --------------------------------------------------------------------------------------------
 # Files
 # --------------------------------------------------------------------------------------------
-
-
-def _write_json(path: Path, obj) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(json.dumps(obj, indent=2) + "\n", encoding="utf-8")
-    os.replace(tmp, path)
-
-
-def _write_parquet(path: Path, df) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    df.to_parquet(tmp, index=False)
-    os.replace(tmp, path)
 
 
 RUN_KEY_COLUMNS = ("run_id", "strategy", "n_gliders", "seed", "status", "error", "wall_s")
@@ -441,8 +429,8 @@ def _frames(records: list[RunRecord]):
 
 def _write_results(out_dir: Path, records: list[RunRecord]):
     runs, gliders = _frames(records)
-    _write_parquet(out_dir / "runs.parquet", runs)
-    _write_parquet(out_dir / "gliders.parquet", gliders)
+    write_atomic(out_dir / "runs.parquet", runs)
+    write_atomic(out_dir / "gliders.parquet", gliders)
     return runs, gliders
 
 
@@ -504,7 +492,7 @@ def _prepare_folder(spec: CampaignSpec, resume: bool, executor: str) -> dict:
         "started_utc": now,
         "status": "running",
     }
-    _write_json(meta_path, meta)
+    write_json(meta_path, meta)
     return meta
 
 
@@ -662,7 +650,7 @@ def run_campaign(
     done: dict[str, RunRecord] = {}
     pending: list[RunTask] = []
     for task in tasks:
-        if resume and (task.run_dir / _SUMMARY).is_file():
+        if resume and (task.run_dir / names.SUMMARY).is_file():
             try:
                 done[task.run_id] = RunRecord.from_folder(task)
                 continue
@@ -714,7 +702,7 @@ def run_campaign(
             n_finished=len(final),
             n_failed=sum(r.status == "error" for r in final),
         )
-        _write_json(spec.out_dir / "campaign.json", meta)
+        write_json(spec.out_dir / "campaign.json", meta)
     tables = write_tables(spec.out_dir)
     return CampaignResult(
         spec,

@@ -316,7 +316,7 @@ def table_markdown(name: str, table: pd.DataFrame) -> str:
 
 def write_tables(campaign_dir: str | Path) -> dict[str, Path]:
     """Write tables/<name>.csv and tables/<name>.md for every table; return the CSV paths."""
-    from skysurf.sim.recorder import write_atomic_bytes
+    from skysurf.runfolder.atomic import write_atomic
 
     d = Path(campaign_dir)
     runs, gliders = load_campaign(d)
@@ -325,8 +325,8 @@ def write_tables(campaign_dir: str | Path) -> dict[str, Path]:
     paths = {}
     for name, table in campaign_tables(runs, gliders, d).items():
         csv = out / f"{name}.csv"
-        write_atomic_bytes(csv, table.to_csv(index=False).encode("utf-8"))
-        write_atomic_bytes(out / f"{name}.md", table_markdown(name, table).encode("utf-8"))
+        write_atomic(csv, table.to_csv(index=False).encode("utf-8"))
+        write_atomic(out / f"{name}.md", table_markdown(name, table).encode("utf-8"))
         paths[name] = csv
     return paths
 

@@ -30,6 +30,9 @@ from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.planning.hwh import HwHConfig
+from skysurf.runfolder import names
+from skysurf.runfolder.rows import DetectionRow, MapRow, TelemetryRow, WorldRow, frame
+from skysurf.runfolder.summary import ConstraintSummary, GliderSummary, Summary
 from skysurf.sensors import radio
 from skysurf.sensors.camera import Camera
 from skysurf.sim.flight import FlightLoop
@@ -84,10 +87,12 @@ def independent_pattern(seed: int, glider_name: str) -> str:
 
 @dataclass
 class MissionResult:
+    """What a flown mission hands back: its tables (keyed by table name, the world's truth
+    included) and its summary."""
+
     scenario: object
     frames: dict
-    world: list[dict]
-    summary: dict
+    summary: Summary
 
 
 class Mission:
@@ -126,6 +131,8 @@ class Mission:
         self.runs = [
             self._glider(i, s) for i, s in enumerate(glider_starts(sc)[: sc.gliders.count])
         ]
+        # the airframe's mass (kg, constant: no fuel), recorded with every telemetry row
+        self._mass_kg = self.runs[0].glider.get("inertia/mass-slugs") * 14.593902937
         self.loop = FlightLoop(
             [gr.glider for gr in self.runs],
             self.field,
@@ -459,7 +466,7 @@ class Mission:
             for tr in pilot.decide(s, cam):
                 self._on_transition(gr, tr, s, t_s)
             for tid in cam.target_ids:
-                rec.detections.append((t_s, gid, tid))
+                rec.detections.append(DetectionRow(t_s, gid, tid))
                 if tid not in gr.targets_seen:
                     gr.targets_seen.add(tid)
                     rec.event(t_s, gid, "target_detected", target_id=tid)
@@ -469,32 +476,33 @@ class Mission:
                 gr.engine_s += dt_s
             lift = self.field.updraft_at_mps(s.x_m, s.y_m, t_s, s.alt_m)
             rec.telemetry.append(
-                (
-                    t_s,
-                    gid,
-                    s.x_m,
-                    s.y_m,
-                    s.alt_m,
-                    s.tas_mps,
-                    s.vu_mps,
-                    s.roll_rad,
-                    s.pitch_rad,
-                    s.heading_rad,
-                    pilot.state.value,
-                    pilot.task.value,
-                    s.throttle,
-                    s.battery_used_wh,
-                    s.battery_soc,
-                    True,
-                    pilot.netto_mps,
-                    lift,
-                    cam.radius_m,
+                TelemetryRow(
+                    t_s=t_s,
+                    glider_id=gid,
+                    x_m=s.x_m,
+                    y_m=s.y_m,
+                    alt_m=s.alt_m,
+                    tas_mps=s.tas_mps,
+                    vu_mps=s.vu_mps,
+                    roll_rad=s.roll_rad,
+                    pitch_rad=s.pitch_rad,
+                    heading_rad=s.heading_rad,
+                    state=pilot.state.value,
+                    task=pilot.task.value,
+                    throttle=s.throttle,
+                    battery_used_wh=s.battery_used_wh,
+                    battery_remaining_frac=s.battery_soc,
+                    airborne=True,
+                    netto_mps=pilot.netto_mps,
+                    lift_true_mps=lift,
+                    footprint_radius_m=cam.radius_m,
+                    mass_kg=self._mass_kg,
                 )
             )
             snap = self.scenario.output.map_snapshot_s
             if int(t_s) % int(snap) == 0:
                 for f, w in pilot.lift_map.live(t_s):
-                    rec.maps.append((t_s, gid, f.id, f.x_m, f.y_m, f.strength_mps, w))
+                    rec.maps.append(MapRow(t_s, gid, f.id, f.x_m, f.y_m, f.strength_mps, w))
             if pilot.state is SoarState.MISSION_ENDED:
                 gr.status, gr.ended_at_s = "battery_reserve", t_s
                 self.loop.retire_quietly(gr.index)
@@ -569,21 +577,50 @@ class Mission:
             rec.event(t_s, gid, "motor_off", reason=tr.reason)
 
     # ---- results -----------------------------------------------------------------------
-    def _constraint_summary(self) -> dict:
+    def _constraint_summary(self) -> ConstraintSummary:
         c = self._constraints
         n = max(c["ticks"], 1)
-        return {
-            "network_connected_frac": c["connected"] / n,
-            "fov_overlap_frac": c["overlap"] / n,
-            "min_separation_m": c["min_sep_m"] if math.isfinite(c["min_sep_m"]) else None,
-            "separation_violations": sum(1 for _ in self.recorder.events if _[2] == "separation"),
-            "no_fly_glider_s": round(c["zone_s"], 6),
-            "turn_rate_violation_glider_s": c["turn_viol"],
-            "lift_messages_delivered": c["messages"],
-        }
+        return ConstraintSummary(
+            network_connected_frac=c["connected"] / n,
+            fov_overlap_frac=c["overlap"] / n,
+            min_separation_m=c["min_sep_m"] if math.isfinite(c["min_sep_m"]) else None,
+            separation_violations=sum(1 for e in self.recorder.events if e.kind == "separation"),
+            no_fly_glider_s=round(c["zone_s"], 6),
+            turn_rate_violation_glider_s=c["turn_viol"],
+            lift_messages_delivered=c["messages"],
+        )
+
+    def _world_rows(self) -> list[WorldRow]:
+        """The world's truth: every thermal, then every target."""
+        return [
+            WorldRow(t.id, "thermal", t.x_m, t.y_m, t.radius_m, t.core_mps, t.birth_s, t.life_s)
+            for t in self.thermals
+        ] + [
+            WorldRow(t.id, "target", t.x_m, t.y_m, 0.0, 0.0, t.birth_s, t.life_s)
+            for t in self.targets
+        ]
+
+    def _glider_summary(self, gr: GliderRun, tel) -> GliderSummary:
+        sub = tel[tel.glider_id == gr.index + 1]
+        last = sub.iloc[-1] if len(sub) else None
+        return GliderSummary(
+            id=gr.index + 1,
+            status=gr.status,
+            ended_at_s=gr.ended_at_s,
+            airborne_s=float(last.t_s) if last is not None else 0.0,
+            thermal_climb_s=gr.thermal_climb_s,
+            engine_s=gr.engine_s,
+            battery_used_wh=float(last.battery_used_wh) if last is not None else 0.0,
+            battery_remaining_frac=float(last.battery_remaining_frac) if last is not None else 1.0,
+            updrafts_detected=len(gr.updrafts_detected),
+            updrafts_exploited=len(gr.updrafts_exploited),
+            targets_detected_unique=len(gr.targets_seen),
+        )
 
     def _result(self, wall_s: float) -> MissionResult:
-        from skysurf.analysis.metrics import (
+        import pandas as pd
+
+        from skysurf.runfolder.metrics import (
             f1_detection,
             f2_flight_time,
             f3_energy,
@@ -591,88 +628,40 @@ class Mission:
         )
 
         frames = self.recorder.frames()
-        tel = frames["telemetry"]
-        mass = self.runs[0].glider.get("inertia/mass-slugs") * 14.593902937
-        tel["mass_kg"] = mass
-        world = [
-            {
-                "id": t.id,
-                "kind": "thermal",
-                "x_m": t.x_m,
-                "y_m": t.y_m,
-                "radius_m": t.radius_m,
-                "strength_mps": t.core_mps,
-                "birth_s": t.birth_s,
-                "life_s": t.life_s,
-            }
-            for t in self.thermals
-        ] + [
-            {
-                "id": t.id,
-                "kind": "target",
-                "x_m": t.x_m,
-                "y_m": t.y_m,
-                "radius_m": 0.0,
-                "strength_mps": 0.0,
-                "birth_s": t.birth_s,
-                "life_s": t.life_s,
-            }
-            for t in self.targets
-        ]
-        import pandas as pd
-
+        frames[names.table_name(names.WORLD)] = frame(self._world_rows(), WorldRow)
+        tel = frames[names.table_name(names.TELEMETRY)]
         targets_df = pd.DataFrame(
             [(t.id, t.birth_s, t.life_s) for t in self.targets], columns=["id", "birth_s", "life_s"]
         )
         so = self.scenario.soaring
-        det = frames["detections"]
-        gliders = []
-        for gr in self.runs:
-            sub = tel[tel.glider_id == gr.index + 1]
-            last = sub.iloc[-1] if len(sub) else None
-            gliders.append(
-                {
-                    "id": gr.index + 1,
-                    "status": gr.status,
-                    "ended_at_s": gr.ended_at_s,
-                    "airborne_s": float(last.t_s) if last is not None else 0.0,
-                    "thermal_climb_s": gr.thermal_climb_s,
-                    "engine_s": gr.engine_s,
-                    "battery_used_wh": float(last.battery_used_wh) if last is not None else 0.0,
-                    "battery_remaining_frac": float(last.battery_remaining_frac)
-                    if last is not None
-                    else 1.0,
-                    "updrafts_detected": len(gr.updrafts_detected),
-                    "updrafts_exploited": len(gr.updrafts_exploited),
-                    "targets_detected_unique": len(gr.targets_seen),
-                }
-            )
-        statuses = {g["status"] for g in gliders}
-        summary = {
-            "status": "degraded" if {"diverged", "lost"} & set(statuses) else "ok",
-            "scenario": self.scenario.name,
-            "strategy": self.scenario.strategy,
-            "reads_truth": self.strategy.lift_source is LiftSource.TRUTH,
-            "seed": self.scenario.seed,
-            "n_gliders": len(self.runs),
-            "duration_s": self.duration_s,
-            "fdm_hz": self.rates.fdm_hz,
-            "fdm_steps": self.loop.fdm_steps,
-            "wall_s": wall_s,
-            "updrafts_spawned": sum(
+        det = frames[names.table_name(names.DETECTIONS)]
+        gliders = tuple(self._glider_summary(gr, tel) for gr in self.runs)
+        statuses = {g.status for g in gliders}
+        summary = Summary(
+            status="degraded" if {"diverged", "lost"} & statuses else "ok",
+            scenario=self.scenario.name,
+            strategy=self.scenario.strategy,
+            reads_truth=self.strategy.lift_source is LiftSource.TRUTH,
+            seed=self.scenario.seed,
+            n_gliders=len(self.runs),
+            duration_s=self.duration_s,
+            fdm_hz=self.rates.fdm_hz,
+            fdm_steps=self.loop.fdm_steps,
+            wall_s=wall_s,
+            updrafts_spawned=sum(
                 1 for t in self.thermals if t.birth_s < self.duration_s and t.death_s > 0
             ),
-            "targets_spawned": len(self.targets),
-            "F1": f1_detection(det, targets_df, so.tau_t_s, self.duration_s),
-            "F2": f2_flight_time(tel, so.reserve_frac),
-            "F3": f3_energy(tel, so.lambda_penalty),
-            "targets_detected_unique": int(unique_targets_detected(det)),
-            "updrafts_detected": len(set().union(*(gr.updrafts_detected for gr in self.runs))),
-            "updrafts_exploited": len(set().union(*(gr.updrafts_exploited for gr in self.runs))),
-            "constraints": self._constraint_summary(),
-            "gliders": gliders,
-        }
-        return MissionResult(self.scenario, frames, world, summary)
+            targets_spawned=len(self.targets),
+            F1=f1_detection(det, targets_df, so.tau_t_s, self.duration_s),
+            F2=f2_flight_time(tel, so.reserve_frac),
+            F3=f3_energy(tel, so.lambda_penalty),
+            targets_detected_unique=int(unique_targets_detected(det)),
+            updrafts_detected=len(set().union(*(gr.updrafts_detected for gr in self.runs))),
+            updrafts_exploited=len(set().union(*(gr.updrafts_exploited for gr in self.runs))),
+            constraints=self._constraint_summary(),
+            gliders=gliders,
+        )
+        return MissionResult(self.scenario, frames, summary)
 
 
 class _Manager:

@@ -1,8 +1,8 @@
-"""One run -> one run folder (the contract in DESIGN.md).
+"""One run -> one run folder (the contract of :mod:`skysurf.runfolder`).
 
 Files: scenario.toml (resolved), manifest.json, telemetry.parquet, events.parquet,
 detections.parquet, world.parquet, maps.parquet and, last, summary.json, which marks the run
-as finished. Each file is written to a temporary name and renamed into place.
+as finished. Each file is written atomically (``runfolder.write_atomic``).
 """
 
 from __future__ import annotations
@@ -13,11 +13,9 @@ import subprocess
 from datetime import UTC, datetime
 from pathlib import Path
 
-import pandas as pd
-
 from skysurf import __version__
 from skysurf.fdm.glider import INTEGRATORS
-from skysurf.sim.recorder import write_atomic_bytes, write_json, write_parquet
+from skysurf.runfolder import SCHEMA_VERSION, Summary, names, write_atomic, write_json
 
 
 def free_run_dir(base: Path) -> Path:
@@ -59,6 +57,7 @@ def manifest(mission, started: datetime) -> dict:
 
     sc = mission.scenario
     return {
+        "schema_version": SCHEMA_VERSION,
         "skysurf": __version__,
         "jsbsim": jsbsim.__version__,
         "numpy": numpy.__version__,
@@ -83,20 +82,19 @@ def manifest(mission, started: datetime) -> dict:
 def write_run(mission, result, out_dir: Path, scenario_toml: str, started: datetime) -> Path:
     """Write every file of the run folder; summary.json comes last."""
     out_dir.mkdir(parents=True, exist_ok=True)
-    write_atomic_bytes(out_dir / "scenario.toml", scenario_toml.encode("utf-8"))
+    write_atomic(out_dir / names.SCENARIO, scenario_toml)
     man = manifest(mission, started)
     man["finished_utc"] = datetime.now(UTC).isoformat()
-    man["status"] = result.summary["status"]
-    man["wall_s"] = result.summary["wall_s"]
-    write_json(out_dir / "manifest.json", man)
-    for name, df in result.frames.items():
-        write_parquet(out_dir / f"{name}.parquet", df)
-    write_parquet(out_dir / "world.parquet", pd.DataFrame(result.world))
-    write_json(out_dir / "summary.json", result.summary)
+    man["status"] = result.summary.status
+    man["wall_s"] = result.summary.wall_s
+    write_json(out_dir / names.MANIFEST, man)
+    for file in names.TABLES:
+        write_atomic(out_dir / file, result.frames[names.table_name(file)])
+    write_json(out_dir / names.SUMMARY, result.summary.to_dict())
     return out_dir
 
 
-def summary_table(summary: dict) -> str:
+def summary_table(summary: Summary) -> str:
     """The per-glider table printed at the end of a run (and pasted in the README)."""
     head = (
         f"{'glider':>6} {'status':>15} {'airborne_min':>12} {'climb_min':>9} "
@@ -104,21 +102,22 @@ def summary_table(summary: dict) -> str:
         f"{'upd_expl':>8} {'targets':>7}"
     )
     lines = [head]
-    for g in summary["gliders"]:
+    for g in summary.gliders:
         lines.append(
-            f"{g['id']:>6} {g['status']:>15} {g['airborne_s'] / 60:12.1f} "
-            f"{g['thermal_climb_s'] / 60:9.1f} {g['engine_s'] / 60:9.1f} "
-            f"{g['battery_used_wh']:12.2f} {100 * g['battery_remaining_frac']:11.1f} "
-            f"{g['updrafts_detected']:7d} {g['updrafts_exploited']:8d} "
-            f"{g['targets_detected_unique']:7d}"
+            f"{g.id:>6} {g.status:>15} {g.airborne_s / 60:12.1f} "
+            f"{g.thermal_climb_s / 60:9.1f} {g.engine_s / 60:9.1f} "
+            f"{g.battery_used_wh:12.2f} {100 * g.battery_remaining_frac:11.1f} "
+            f"{g.updrafts_detected:7d} {g.updrafts_exploited:8d} "
+            f"{g.targets_detected_unique:7d}"
         )
+    s = summary
     lines.append(
-        f"status {summary['status']}; {summary['n_gliders']} gliders, "
-        f"{summary['duration_s'] / 3600:.2f} h, strategy {summary['strategy']}, seed "
-        f"{summary['seed']}; updrafts spawned {summary['updrafts_spawned']}, detected "
-        f"{summary['updrafts_detected']}, exploited {summary['updrafts_exploited']}; targets "
-        f"spawned {summary['targets_spawned']}, detected {summary['targets_detected_unique']}; "
-        f"F1 {summary['F1']:.3f} F2 {summary['F2']:.3f} F3 {summary['F3']:.1f}; "
-        f"wall {summary['wall_s']:.1f} s"
+        f"status {s.status}; {s.n_gliders} gliders, "
+        f"{s.duration_s / 3600:.2f} h, strategy {s.strategy}, seed "
+        f"{s.seed}; updrafts spawned {s.updrafts_spawned}, detected "
+        f"{s.updrafts_detected}, exploited {s.updrafts_exploited}; targets "
+        f"spawned {s.targets_spawned}, detected {s.targets_detected_unique}; "
+        f"F1 {s.F1:.3f} F2 {s.F2:.3f} F3 {s.F3:.1f}; "
+        f"wall {s.wall_s:.1f} s"
     )
     return "\n".join(lines)

@@ -25,7 +25,7 @@ import tomli_w
 
 from skysurf.autopilot.autopilot import GAINS
 from skysurf.errors import InputError
-from skysurf.sim.recorder import write_atomic_bytes
+from skysurf.runfolder.atomic import write_atomic
 
 KNOWN_GAINS = frozenset(p for ps in GAINS.values() for p in ps)
 
@@ -42,7 +42,7 @@ def gains_toml(gains: Mapping[str, float], provenance: Mapping | None = None) ->
 def write_gains(path: str | Path, gains: Mapping[str, float], provenance=None) -> Path:
     """Write a gains file atomically (temporary name, then rename)."""
     out = Path(path)
-    write_atomic_bytes(out, gains_toml(gains, provenance).encode("utf-8"))
+    write_atomic(out, gains_toml(gains, provenance).encode("utf-8"))
     return out
 
 

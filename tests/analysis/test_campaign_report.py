@@ -28,10 +28,10 @@ from skysurf.experiments.campaign import (
     CampaignSpec,
     RunRecord,
     _prepare_folder,
-    _write_json,
     _write_results,
 )
 from skysurf.experiments.tables import TABLES
+from skysurf.runfolder import Summary, write_json
 from tests.analysis.test_report import PNG_SIGNATURE, _axes_ink, _by_gid, _ink_fraction, _span
 
 QUICK = bundled_scenarios_dir() / "quick.toml"
@@ -105,14 +105,16 @@ def _make_campaign(out: Path) -> Path:
     for task in spec.tasks():
         task.run_dir.mkdir(parents=True)
         if task.run_id == FAILED:
-            _write_json(task.run_dir / "error.json", {"run_id": task.run_id, "error": "boom"})
+            write_json(task.run_dir / "error.json", {"run_id": task.run_id, "error": "boom"})
             records.append(RunRecord.failed(task, "RuntimeError: boom", 1.0))
             continue
         s = _summary(task.strategy, task.n_gliders, task.seed, rng)
-        _write_json(task.run_dir / "summary.json", s)
+        write_json(task.run_dir / "summary.json", s)
         (task.run_dir / "scenario.toml").write_text(scenario_text, encoding="utf-8")
         several = int(rng.integers(0, 4))
-        records.append(RunRecord.from_summary(task, s, targets_seen_by_several=several))
+        records.append(
+            RunRecord.from_summary(task, Summary.from_dict(s), targets_seen_by_several=several)
+        )
     _write_results(out, records)
     return out
 

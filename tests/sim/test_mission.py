@@ -52,9 +52,9 @@ def test_one_strong_thermal_is_met_evaluated_exploited_and_climbed_to_z_max():
     entered = ev[ev.kind == "thermal_entered"].thermal_id.tolist()
     exited = ev[ev.kind == "thermal_exited"].thermal_id.tolist()
     assert entered[0] >= 0 and exited[: len(entered)] == entered[: len(exited)]
-    g = r.summary["gliders"][0]
-    assert g["updrafts_detected"] == 1 and g["updrafts_exploited"] == 1
-    assert g["thermal_climb_s"] > 200.0 and g["engine_s"] == 0.0
+    g = r.summary.gliders[0]
+    assert g.updrafts_detected == 1 and g.updrafts_exploited == 1
+    assert g.thermal_climb_s > 200.0 and g.engine_s == 0.0
 
 
 def test_no_thermals_cycles_the_motor_between_z_min_and_z(monkeypatch):
@@ -91,7 +91,7 @@ def test_no_thermals_cycles_the_motor_between_z_min_and_z(monkeypatch):
     assert not (tel.state == "first_turn").any()
     flying = tel[tel.t_s > on.t_s.iloc[0]]
     assert flying.alt_m.min() > sc.soaring.z_min_m - 25.0  # the floor holds
-    used_wh = r.summary["gliders"][0]["battery_used_wh"]
+    used_wh = r.summary.gliders[0].battery_used_wh
     assert used_wh > 1.0
     assert used_wh == pytest.approx(energy_j["glider-1"] / 3600.0, rel=0.01)
 
@@ -103,11 +103,11 @@ def _quick(**kw):
 def test_same_seed_same_run_bit_for_bit():
     _, a = fly(_quick(seed=5))
     _, b = fly(_quick(seed=5))
-    assert [g["status"] for g in a.summary["gliders"]] == ["ok", "ok"], a.summary["gliders"]
+    assert [g.status for g in a.summary.gliders] == ["ok", "ok"], a.summary.gliders
     for name in ("telemetry", "events", "detections", "maps"):
         pd.testing.assert_frame_equal(a.frames[name], b.frames[name])
-    sa = {k: v for k, v in a.summary.items() if k != "wall_s"}
-    sb = {k: v for k, v in b.summary.items() if k != "wall_s"}
+    sa = {k: v for k, v in a.summary.to_dict().items() if k != "wall_s"}
+    sb = {k: v for k, v in b.summary.to_dict().items() if k != "wall_s"}
     assert sa == sb
 
 
@@ -131,10 +131,10 @@ def test_a_diverging_glider_is_retired_and_the_run_finishes(monkeypatch, tmp_pat
 
     monkeypatch.setattr(victim, "set_wind_enu", absurd)
     r = m.run()
-    g = {x["id"]: x for x in r.summary["gliders"]}
-    assert g[2]["status"] == "diverged" and g[2]["ended_at_s"] > 30.0
-    assert g[1]["status"] == "ok"
-    assert r.summary["status"] == "degraded"
+    g = {x.id: x for x in r.summary.gliders}
+    assert g[2].status == "diverged" and g[2].ended_at_s > 30.0
+    assert g[1].status == "ok"
+    assert r.summary.status == "degraded"
     ev = r.frames["events"]
     assert ((ev.kind == "fault") & (ev.glider_id == 2)).any()
     tel = r.frames["telemetry"]
@@ -231,7 +231,7 @@ def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
     assert m.runs[0].pilot.lift_map.c_max_s == 60.0  # the scenario's horizon is used
     ev = r.frames["events"]
     left = ev[(ev.kind == "state") & (ev.from_state == "exploit")]
-    assert len(left) >= 1 and r.summary["status"] == "ok"
+    assert len(left) >= 1 and r.summary.status == "ok"
     maps = r.frames["maps"]
     after = maps[(maps.t_s > left.t_s.iloc[0]) & (maps.t_s <= left.t_s.iloc[0] + 60.0)]
     assert (after.strength_mps > 1.0).any()  # the thermal was mapped afresh on leaving
@@ -260,24 +260,24 @@ def test_semi_cooperative_shares_lift_within_radio_range():
     data["soaring"]["radio_range_m"] = 1700.0
     m = Mission(parse_scenario(data, "two-gliders"))
     r = m.run()
-    c = r.summary["constraints"]
-    assert c["lift_messages_delivered"] >= 1
+    c = r.summary.constraints
+    assert c.lift_messages_delivered >= 1
     tel = r.frames["telemetry"]
     d = _pair_distance_m(tel)
     in_range = float((d <= 1700.0).mean())
     assert 0.2 < in_range < 0.9  # the set-up really goes in and out of range
-    assert c["network_connected_frac"] == pytest.approx(in_range, abs=0.01)
+    assert c.network_connected_frac == pytest.approx(in_range, abs=0.01)
     # measured at the guidance rate (10 Hz) from the start, so at most as far as the closest
     # 1-Hz row, and no closer than two gliders can come in the second before a row
     closing_m = tel.tas_mps.max() * 2 * 1.0
-    assert d.min() - closing_m <= c["min_separation_m"] <= d.min() + 1.0
+    assert d.min() - closing_m <= c.min_separation_m <= d.min() + 1.0
     shared = [f for f in m.runs[1].pilot.lift_map.features if f.source == "1"]
     assert shared, "glider 2 should hold glider 1's lift report"
     # a non-cooperative fleet in the same set-up keeps its maps to itself
     data["strategy"] = "non-cooperative"
     m2 = Mission(parse_scenario(data, "two-gliders"))
     r2 = m2.run()
-    assert r2.summary["constraints"]["lift_messages_delivered"] == 0
+    assert r2.summary.constraints.lift_messages_delivered == 0
     assert not [f for f in m2.runs[1].pilot.lift_map.features if f.source != "self"]
 
 
@@ -296,11 +296,11 @@ def test_the_oracle_flies_to_a_thermal_it_was_told_about():
         _, r = fly(parse_scenario(data, "off-track"))
         results[strategy] = r
     oracle, blind = results["oracle"], results["non-cooperative"]
-    assert oracle.summary["reads_truth"] is True and blind.summary["reads_truth"] is False
+    assert oracle.summary.reads_truth is True and blind.summary.reads_truth is False
     ev = oracle.frames["events"]
     assert ((ev.kind == "state") & (ev.to_state == "go_to_mapped_lift")).any()
-    assert oracle.summary["updrafts_exploited"] == 1
-    assert blind.summary["updrafts_exploited"] == 0
+    assert oracle.summary.updrafts_exploited == 1
+    assert blind.summary.updrafts_exploited == 0
     assert oracle.frames["telemetry"].alt_m.max() > blind.frames["telemetry"].alt_m.max() + 100
 
 
@@ -410,14 +410,14 @@ def test_losing_the_leader_reassigns_its_area_and_elects_a_new_one(monkeypatch):
     ev = r.frames["events"]
     leaders = ev[ev.kind == "leader"]
     assert leaders.glider_id.iloc[0] == 1 and leaders.glider_id.iloc[-1] != 1
-    assert r.summary["gliders"][0]["status"] == "diverged"
+    assert r.summary.gliders[0].status == "diverged"
     assert 1 not in m.manager.assignments
     left = m.manager.areas
     assert len(left) == 2 and sum(p.area for p in left) == pytest.approx(m.region.area)
     lost = ev[(ev.kind == "assignment") & ev.reason.str.contains("glider 1 lost")]
     assert len(lost) >= 1
     tel = r.frames["telemetry"]
-    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
+    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary.duration_s)
 
 
 def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
@@ -429,9 +429,9 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
 
     m = Mission(parse_scenario(data))
     r = m.run()
-    g = {x["id"]: x for x in r.summary["gliders"]}
-    assert g[1]["status"] == "lost" and g[1]["ended_at_s"] == pytest.approx(90.0)
-    assert r.summary["status"] == "degraded"
+    g = {x.id: x for x in r.summary.gliders}
+    assert g[1].status == "lost" and g[1].ended_at_s == pytest.approx(90.0)
+    assert r.summary.status == "degraded"
     ev = r.frames["events"]
     assert ((ev.kind == "fault") & (ev.glider_id == 1) & ev.reason.str.contains("radio")).any()
     leaders = ev[ev.kind == "leader"]
@@ -441,7 +441,7 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
     assert len(m.manager.areas) == 2
     tel = r.frames["telemetry"]
     assert tel[tel.glider_id == 1].t_s.max() <= 90.0
-    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary["duration_s"])
+    assert tel[tel.glider_id == 2].t_s.max() == pytest.approx(r.summary.duration_s)
 
 
 def test_periodic_tuning_retunes_a_glider_mid_mission():
@@ -461,7 +461,7 @@ def test_periodic_tuning_retunes_a_glider_mid_mission():
     assert list(tuned.t_s) == [60.0]
     assert tuned.kind.iloc[0] == "gains_tuned"
     assert ap.gains("roll")["ap/roll-kp"] != pytest.approx(3.0)
-    assert r.summary["gliders"][0]["status"] == "ok"
+    assert r.summary.gliders[0].status == "ok"
     tel = r.frames["telemetry"]
     assert tel.t_s.max() == pytest.approx(100.0)
 

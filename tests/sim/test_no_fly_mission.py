@@ -23,11 +23,11 @@ def flown():
 
 def test_no_glider_enters_a_zone_and_none_comes_within_r_safe(flown):
     m, r = flown
-    c = r.summary["constraints"]
+    c = r.summary.constraints
     r_safe = m.scenario.soaring.r_safe_m
-    assert c["no_fly_glider_s"] == 0.0
-    assert c["separation_violations"] == 0
-    assert c["min_separation_m"] >= r_safe
+    assert c.no_fly_glider_s == 0.0
+    assert c.separation_violations == 0
+    assert c.min_separation_m >= r_safe
     ev = r.frames["events"]
     assert not ev.kind.isin(["no_fly", "separation"]).any()
     # the 1 Hz telemetry agrees with the 10 Hz monitor
@@ -43,7 +43,7 @@ def test_the_test_is_not_vacuous(flown):
     m, r = flown
     assert all(gr.status == "ok" or gr.status == "battery_reserve" for gr in m.runs)
     assert sum(gr.pilot.hwh_calls for gr in m.runs) > 1000
-    assert r.summary["constraints"]["min_separation_m"] < 3.0 * m.scenario.soaring.r_safe_m
+    assert r.summary.constraints.min_separation_m < 3.0 * m.scenario.soaring.r_safe_m
     tel = r.frames["telemetry"]
     near_zone = min(
         zone.polygon.exterior.distance(Point(x, y))

@@ -1,0 +1,154 @@
+"""The one reader of a run folder: ``RunFolder.open(dir)``.
+
+Report, replay, campaign and the tools read runs through it. The summary is typed and
+upgraded (:class:`~skysurf.runfolder.summary.Summary`); each table is read on first use,
+checked against its row type's columns and, when an optional table is absent, empty with
+those columns. Anything missing or of an unknown version is a one-line InputError naming the
+file (and the key or column).
+"""
+
+from __future__ import annotations
+
+import json
+from functools import cached_property
+from pathlib import Path
+from typing import Any
+
+import pandas as pd
+
+from skysurf.errors import InputError
+from skysurf.runfolder import names
+from skysurf.runfolder.rows import (
+    DetectionRow,
+    EventRow,
+    MapRow,
+    TelemetryRow,
+    WorldRow,
+    columns,
+    empty_frame,
+)
+from skysurf.runfolder.summary import Summary
+
+__all__ = ["RunFolder", "read_json", "targets_seen_by_several"]
+
+_TABLES: dict[str, tuple[type, bool]] = {
+    names.TELEMETRY: (TelemetryRow, True),
+    names.EVENTS: (EventRow, False),
+    names.DETECTIONS: (DetectionRow, False),
+    names.MAPS: (MapRow, False),
+    names.WORLD: (WorldRow, False),
+}
+"""file -> (row type, required)"""
+
+_V1_DEFAULTS = {names.TELEMETRY: {"pitch_rad": 0.0}}
+"""Columns that runs recorded before them lack, and the value an upgrade gives them (the
+oldest runs flew without a recorded pitch: level attitude)."""
+
+
+def read_json(path: Path) -> Any:
+    """A JSON file, or an InputError naming it."""
+    try:
+        return json.loads(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError) as exc:
+        raise InputError(path, f"unreadable: {exc}") from None
+
+
+def targets_seen_by_several(detections: pd.DataFrame) -> int:
+    """How many targets at least two distinct gliders saw (at any times): the cooperation
+    figure of a run, computed here and nowhere else."""
+    from skysurf.runfolder.metrics import targets_seen_by_several as ids
+
+    return len(ids(detections))
+
+
+class RunFolder:
+    """A run folder on disk; open it with :meth:`open`."""
+
+    def __init__(self, path: Path, summary: Summary | None) -> None:
+        self.path = path
+        self.summary = summary
+
+    @classmethod
+    def open(cls, path: str | Path, *, finished: bool = True) -> RunFolder:
+        """The run folder at ``path``. With ``finished`` (the default) ``summary.json`` must
+        exist, since it marks the run as finished; without, an unfinished folder opens with
+        ``summary`` None."""
+        folder = Path(path)
+        if not folder.is_dir():
+            raise InputError(folder, "not a run folder")
+        sp = folder / names.SUMMARY
+        if sp.is_file():
+            summary = Summary.from_dict(read_json(sp), sp)
+        elif finished:
+            raise InputError(folder, f"not a finished run folder (no {names.SUMMARY})")
+        else:
+            summary = None
+        return cls(folder, summary)
+
+    @property
+    def finished(self) -> bool:
+        return self.summary is not None
+
+    def file(self, name: str) -> Path:
+        return self.path / name
+
+    @cached_property
+    def manifest(self) -> dict[str, Any]:
+        p = self.file(names.MANIFEST)
+        return read_json(p) if p.is_file() else {}
+
+    @cached_property
+    def scenario(self):
+        """The resolved scenario the run flew (``scenario.toml``)."""
+        from skysurf.config.loader import load_scenario
+
+        return load_scenario(self.file(names.SCENARIO))
+
+    @property
+    def duration_s(self) -> float:
+        if self.summary is not None:
+            return float(self.summary.duration_s)
+        return float(self.scenario.duration_s)
+
+    def table(self, name: str) -> pd.DataFrame:
+        """One table by file name, checked against its row type's columns."""
+        row_type, required = _TABLES[name]
+        p = self.file(name)
+        if not p.is_file():
+            if required:
+                raise InputError(p, "missing from the run folder")
+            return empty_frame(row_type)
+        df = pd.read_parquet(p)
+        for col, value in _V1_DEFAULTS.get(name, {}).items():
+            if col not in df.columns:
+                df[col] = value
+        missing = [c for c in columns(row_type) if c not in df.columns]
+        if missing:
+            raise InputError(p, f"missing column(s) {', '.join(missing)}")
+        return df
+
+    @cached_property
+    def telemetry(self) -> pd.DataFrame:
+        """Telemetry sorted by glider, then time."""
+        tel = self.table(names.TELEMETRY)
+        return tel.sort_values(["glider_id", "t_s"], kind="stable").reset_index(drop=True)
+
+    @cached_property
+    def events(self) -> pd.DataFrame:
+        return self.table(names.EVENTS)
+
+    @cached_property
+    def detections(self) -> pd.DataFrame:
+        return self.table(names.DETECTIONS)
+
+    @cached_property
+    def maps(self) -> pd.DataFrame:
+        return self.table(names.MAPS)
+
+    @cached_property
+    def world(self) -> pd.DataFrame:
+        return self.table(names.WORLD)
+
+    @property
+    def targets_seen_by_several(self) -> int:
+        return targets_seen_by_several(self.detections)

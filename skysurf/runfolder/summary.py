@@ -1,0 +1,180 @@
+"""The summary of a finished run (``summary.json``), typed and versioned.
+
+:class:`Summary` is what the mission returns and what every reader gets back; its JSON keys
+are its field names (``constraints`` and ``gliders`` nested), with ``schema_version`` first.
+A file without ``schema_version`` is version 1 (written before the key existed) and is read
+through :func:`upgrade`; a newer version or a missing key is a one-line
+:class:`~skysurf.errors.InputError` naming the file and the key, never a misread.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+from skysurf.errors import InputError
+from skysurf.runfolder.names import SCHEMA_VERSION
+
+__all__ = ["ConstraintSummary", "GliderSummary", "Summary", "upgrade"]
+
+_KEY = "schema_version"
+
+
+@dataclass(frozen=True)
+class GliderSummary:
+    """One glider's figures at the end of the run."""
+
+    id: int
+    status: str  # ok, battery_reserve, diverged, lost
+    ended_at_s: float | None
+    airborne_s: float
+    thermal_climb_s: float
+    engine_s: float
+    battery_used_wh: float
+    battery_remaining_frac: float
+    updrafts_detected: int
+    updrafts_exploited: int
+    targets_detected_unique: int
+
+
+@dataclass(frozen=True)
+class ConstraintSummary:
+    """The mission's constraint measures (fractions of decision ticks, counts, glider-seconds)."""
+
+    network_connected_frac: float
+    fov_overlap_frac: float
+    min_separation_m: float | None
+    separation_violations: int
+    no_fly_glider_s: float
+    turn_rate_violation_glider_s: int
+    lift_messages_delivered: int
+
+
+@dataclass(frozen=True)
+class Summary:
+    """Run-level figures: identity, rates, the paper's F1-F3, counts, constraints, gliders."""
+
+    status: str  # ok or degraded (a glider diverged or was lost)
+    scenario: str
+    strategy: str
+    reads_truth: bool
+    seed: int
+    n_gliders: int
+    duration_s: float
+    fdm_hz: float
+    fdm_steps: int
+    wall_s: float
+    updrafts_spawned: int
+    targets_spawned: int
+    F1: float
+    F2: float
+    F3: float
+    targets_detected_unique: int
+    updrafts_detected: int
+    updrafts_exploited: int
+    constraints: ConstraintSummary
+    gliders: tuple[GliderSummary, ...]
+    schema_version: int = SCHEMA_VERSION
+
+    def to_dict(self) -> dict[str, Any]:
+        """The JSON document: ``schema_version`` first, then the fields in order."""
+        out: dict[str, Any] = {_KEY: self.schema_version}
+        for f in dataclasses.fields(self):
+            if f.name == _KEY:
+                continue
+            v = getattr(self, f.name)
+            if f.name == "constraints":
+                v = dataclasses.asdict(v)
+            elif f.name == "gliders":
+                v = [dataclasses.asdict(g) for g in v]
+            out[f.name] = v
+        return out
+
+    def scalars(self) -> dict[str, Any]:
+        """The run-level figures without the nested parts and the schema version."""
+        d = self.to_dict()
+        for k in (_KEY, "constraints", "gliders"):
+            d.pop(k)
+        return d
+
+    def glider(self, glider_id: int) -> GliderSummary | None:
+        return next((g for g in self.gliders if g.id == glider_id), None)
+
+    @classmethod
+    def from_dict(cls, doc: Mapping[str, Any], path: str | Path = "summary.json") -> Summary:
+        """Read a summary document of any known version (upgraded first); a newer version, a
+        missing key or a malformed part is an InputError naming ``path`` and the key."""
+        if not isinstance(doc, Mapping):
+            raise InputError(path, "not a JSON object")
+        doc = upgrade(doc, path)
+        kw = _take(cls, doc, path, "")
+        kw["constraints"] = ConstraintSummary(
+            **_take(ConstraintSummary, _part(doc, "constraints", dict, path), path, "constraints.")
+        )
+        rows = _part(doc, "gliders", list, path)
+        kw["gliders"] = tuple(
+            GliderSummary(
+                **_take(GliderSummary, _obj(g, f"gliders[{i}]", path), path, f"gliders[{i}].")
+            )
+            for i, g in enumerate(rows)
+        )
+        return cls(**kw)
+
+
+def _obj(value: Any, key: str, path: str | Path) -> Mapping[str, Any]:
+    if not isinstance(value, Mapping):
+        raise InputError(path, "not a JSON object", key=key)
+    return value
+
+
+def _part(doc: Mapping[str, Any], key: str, kind: type, path: str | Path) -> Any:
+    if key not in doc:
+        raise InputError(path, "missing (not a run summary, or a damaged one)", key=key)
+    if not isinstance(doc[key], kind):
+        raise InputError(path, f"must be a JSON {'object' if kind is dict else 'array'}", key=key)
+    return doc[key]
+
+
+def _take(cls: type, doc: Mapping[str, Any], path: str | Path, prefix: str) -> dict[str, Any]:
+    """The scalar fields of ``cls`` from ``doc``; nested parts are left to the caller."""
+    out: dict[str, Any] = {}
+    for f in dataclasses.fields(cls):
+        if f.name in ("constraints", "gliders"):
+            continue
+        if f.name not in doc:
+            raise InputError(
+                path, "missing (not a run summary, or a damaged one)", key=prefix + f.name
+            )
+        out[f.name] = doc[f.name]
+    return out
+
+
+def _v1_to_v2(doc: dict[str, Any]) -> dict[str, Any]:
+    """Version 1 (no schema_version key) has the same keys as version 2."""
+    return {_KEY: 2, **doc}
+
+
+_UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _v1_to_v2}
+"""version -> the function that turns a document of that version into the next one."""
+
+
+def upgrade(doc: Mapping[str, Any], path: str | Path = "summary.json") -> dict[str, Any]:
+    """``doc`` brought to :data:`SCHEMA_VERSION` by the explicit upgrades, one version at a
+    time; a version this skysurf does not know is an InputError."""
+    version = doc.get(_KEY, 1)
+    if isinstance(version, bool) or not isinstance(version, int) or version < 1:
+        raise InputError(path, f"must be a whole number >= 1, got {version!r}", key=_KEY)
+    if version > SCHEMA_VERSION:
+        raise InputError(
+            path,
+            f"{version} is newer than this skysurf reads (up to {SCHEMA_VERSION}): upgrade "
+            "skysurf to read this run folder",
+            key=_KEY,
+        )
+    out = dict(doc)
+    while out.get(_KEY, 1) < SCHEMA_VERSION:
+        out = _UPGRADES[out.get(_KEY, 1)](out)
+    return out
