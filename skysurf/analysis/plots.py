@@ -1,7 +1,7 @@
 """Figures of one finished run: pure functions of the run folder's data, never a live sim.
 
-``load_run(run_dir)`` reads a run folder into a frozen :class:`RunData`; every figure function
-takes a ``RunData`` and returns a :class:`matplotlib.figure.Figure` drawn on an Agg canvas
+Every figure function takes a run folder read by :meth:`skysurf.runfolder.RunFolder.open` and
+returns a :class:`matplotlib.figure.Figure` drawn on an Agg canvas
 (set explicitly per figure, so importing this module leaves pyplot's global backend alone):
 
 - :func:`tracks_figure`: tracks over the RoI coloured by soaring state, thermal footprints;
@@ -19,11 +19,9 @@ and callers can find the plotted data without depending on drawing order.
 
 from __future__ import annotations
 
-import json
 import math
 from collections.abc import Callable, Iterator
 from dataclasses import dataclass
-from pathlib import Path
 
 import matplotlib as mpl
 import numpy as np
@@ -38,16 +36,13 @@ from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as PolygonPatch
 
 from skysurf.agent.states import SoarState
-from skysurf.config.loader import load_scenario
-from skysurf.config.scenario import Scenario
-from skysurf.sim.recorder import DETECTION_COLUMNS, EVENT_COLUMNS, MAP_COLUMNS
+from skysurf.runfolder import RunFolder
 from skysurf.units import G_MPS2
 
 __all__ = [
     "FIGURES",
     "STATE_COLOURS",
     "FigureSpec",
-    "RunData",
     "altitude_energy_figure",
     "battery_figure",
     "coverage_figure",
@@ -55,7 +50,6 @@ __all__ = [
     "glider_colour",
     "lift_map_figure",
     "lift_map_grid",
-    "load_run",
     "state_spans",
     "thermal_lifecycle_figure",
     "thermals_near_tracks",
@@ -79,91 +73,6 @@ _UNKNOWN_STATE_COLOUR = "#000000"
 _GLIDER_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 _ENERGY_COLOUR = "#9b30ff"
 _ROI_KW = {"fill": False, "edgecolor": "black", "linewidth": 1.2, "zorder": 4}
-
-_TEL_FRAME = "telemetry"
-_FRAMES = {
-    "events": EVENT_COLUMNS,
-    "detections": DETECTION_COLUMNS,
-    "maps": MAP_COLUMNS,
-    "world": ("id", "kind", "x_m", "y_m", "radius_m", "strength_mps", "birth_s", "life_s"),
-}
-
-
-# --------------------------------------------------------------------------------------------
-# Loading
-# --------------------------------------------------------------------------------------------
-
-
-@dataclass(frozen=True, eq=False)
-class RunData:
-    """A finished run folder in memory: its frames, summary and resolved scenario."""
-
-    run_dir: Path
-    summary: dict
-    scenario: Scenario
-    telemetry: pd.DataFrame
-    events: pd.DataFrame
-    detections: pd.DataFrame
-    world: pd.DataFrame
-    maps: pd.DataFrame
-
-    @property
-    def duration_s(self) -> float:
-        d = self.summary.get("duration_s")
-        if d is None:
-            d = self.scenario.duration_h * 3600.0
-        return float(d)
-
-    @property
-    def glider_ids(self) -> tuple[int, ...]:
-        ids = [int(g["id"]) for g in self.summary.get("gliders", [])]
-        ids += [int(i) for i in pd.unique(self.telemetry["glider_id"]) if int(i) not in ids]
-        return tuple(sorted(ids))
-
-    @property
-    def thermals(self) -> pd.DataFrame:
-        return self.world[self.world["kind"] == "thermal"]
-
-    @property
-    def targets(self) -> pd.DataFrame:
-        return self.world[self.world["kind"] == "target"]
-
-    def glider_summary(self, glider_id: int) -> dict:
-        for g in self.summary.get("gliders", []):
-            if int(g["id"]) == glider_id:
-                return g
-        return {"id": glider_id, "status": "unknown", "ended_at_s": None}
-
-    def track(self, glider_id: int) -> pd.DataFrame:
-        """One glider's telemetry rows, in time order (may end before the mission does)."""
-        return self.telemetry[self.telemetry["glider_id"] == glider_id]
-
-    def roi_bounds(self) -> tuple[float, float, float, float]:
-        xs = [p[0] for p in self.scenario.region.polygon_m]
-        ys = [p[1] for p in self.scenario.region.polygon_m]
-        return min(xs), min(ys), max(xs), max(ys)
-
-
-def load_run(run_dir: str | Path) -> RunData:
-    """Read a finished run folder (summary.json must exist: it marks the run as finished).
-
-    Optional frames that are missing (an older run without maps, say) load as empty frames
-    with the contract's columns.
-    """
-    d = Path(run_dir)
-    summary_path = d / "summary.json"
-    if not summary_path.is_file():
-        raise FileNotFoundError(f"{summary_path}: not a finished run folder (no summary.json)")
-    summary = json.loads(summary_path.read_text(encoding="utf-8"))
-    scenario = load_scenario(d / "scenario.toml")
-    tel = pd.read_parquet(d / f"{_TEL_FRAME}.parquet")
-    tel = tel.sort_values(["glider_id", "t_s"], kind="stable").reset_index(drop=True)
-    frames: dict[str, pd.DataFrame] = {}
-    for name, cols in _FRAMES.items():
-        p = d / f"{name}.parquet"
-        frames[name] = pd.read_parquet(p) if p.is_file() else pd.DataFrame(columns=list(cols))
-    return RunData(run_dir=d, summary=summary, scenario=scenario, telemetry=tel, **frames)
-
 
 # --------------------------------------------------------------------------------------------
 # Shared helpers
@@ -189,19 +98,16 @@ def _time_scale(duration_s: float) -> tuple[float, str]:
     return (60.0, "time (min)") if duration_s <= 3 * 3600.0 else (3600.0, "time (h)")
 
 
-def _title(run: RunData, what: str) -> str:
+def _title(run: RunFolder, what: str) -> str:
     s = run.summary
-    return (
-        f"{what} — {s.get('scenario', run.scenario.name)}, {s.get('strategy', '?')}, "
-        f"seed {s.get('seed', '?')}, {s.get('n_gliders', len(run.glider_ids))} gliders"
-    )
+    return f"{what} — {s.scenario}, {s.strategy}, seed {s.seed}, {s.n_gliders} gliders"
 
 
-def _roi_patch(run: RunData) -> PolygonPatch:
+def _roi_patch(run: RunFolder) -> PolygonPatch:
     return PolygonPatch(np.asarray(run.scenario.region.polygon_m), closed=True, **_ROI_KW)
 
 
-def _set_roi_view(ax, run: RunData, pad_frac: float = 0.04, extra=None) -> None:
+def _set_roi_view(ax, run: RunFolder, pad_frac: float = 0.04, extra=None) -> None:
     """Equal-aspect view of the RoI (grown to show ``extra`` = (xmin, ymin, xmax, ymax))."""
     x0, y0, x1, y1 = run.roi_bounds()
     if extra is not None:
@@ -244,13 +150,12 @@ def _motor_spans(track: pd.DataFrame) -> list[tuple[float, float]]:
     return [(t[a] - 1.0, t[b]) for a, b in zip(starts, ends, strict=True)]
 
 
-def _ended_early(run: RunData, glider_id: int) -> tuple[float, str] | None:
+def _ended_early(run: RunFolder, glider_id: int) -> tuple[float, str] | None:
     """(time, status) if the glider's mission ended before the run did."""
-    g = run.glider_summary(glider_id)
-    end = g.get("ended_at_s")
-    if end is None or g.get("status", "ok") == "ok":
+    g = run.glider(glider_id)
+    if g is None or g.ended_at_s is None or g.status == "ok":
         return None
-    return float(end), str(g.get("status"))
+    return float(g.ended_at_s), g.status
 
 
 def _short_status(status: str) -> str:
@@ -263,7 +168,7 @@ def _alive_in_mission(frame: pd.DataFrame, duration_s: float) -> pd.DataFrame:
     return frame[(birth < duration_s) & (death > 0.0)]
 
 
-def thermals_near_tracks(run: RunData, margin_m: float = 150.0) -> dict[int, float]:
+def thermals_near_tracks(run: RunFolder, margin_m: float = 150.0) -> dict[int, float]:
     """Thermal id -> closest distance (m) of any glider to its centre while it was alive,
     for the thermals some glider came within ``radius_m + margin_m`` of."""
     out: dict[int, float] = {}
@@ -284,7 +189,7 @@ def thermals_near_tracks(run: RunData, margin_m: float = 150.0) -> dict[int, flo
     return out
 
 
-def _entered_thermals(run: RunData) -> pd.DataFrame:
+def _entered_thermals(run: RunFolder) -> pd.DataFrame:
     ev = run.events
     if ev.empty:
         return ev
@@ -307,7 +212,7 @@ def _no_data(ax, text: str) -> None:
     )
 
 
-def _roi_cell_grid(run: RunData, cell_m: float):
+def _roi_cell_grid(run: RunFolder, cell_m: float):
     """Cell edges and centres over the RoI's box and a mask of cells inside the RoI."""
     x0, y0, x1, y1 = run.roi_bounds()
     nx = max(1, math.ceil((x1 - x0) / cell_m))
@@ -325,7 +230,7 @@ def _roi_cell_grid(run: RunData, cell_m: float):
 # --------------------------------------------------------------------------------------------
 
 
-def tracks_figure(run: RunData) -> Figure:
+def tracks_figure(run: RunFolder) -> Figure:
     """Tracks over the RoI, one LineCollection per glider coloured by state; thermal
     footprints at their birth position (radius r_w, darker = stronger): the ones a glider
     came near are drawn, the entered ones outlined and labelled, all others faint."""
@@ -435,7 +340,7 @@ def tracks_figure(run: RunData) -> Figure:
 # --------------------------------------------------------------------------------------------
 
 
-def altitude_energy_figure(run: RunData) -> Figure:
+def altitude_energy_figure(run: RunFolder) -> Figure:
     """Altitude z and total energy height E = V^2 / 2g + z per glider (one panel each),
     background shaded by state, with the Z_min / Z / Z_max lines."""
     gids = run.glider_ids or (1,)
@@ -524,7 +429,7 @@ def altitude_energy_figure(run: RunData) -> Figure:
 # --------------------------------------------------------------------------------------------
 
 
-def battery_figure(run: RunData) -> Figure:
+def battery_figure(run: RunFolder) -> Figure:
     """Battery remaining per glider with the reserve B_d, and the motor-on spans below."""
     gids = run.glider_ids or (1,)
     fig = _new_figure((11.0, 5.2 + 0.25 * len(gids)))
@@ -594,7 +499,7 @@ def battery_figure(run: RunData) -> Figure:
 # --------------------------------------------------------------------------------------------
 
 
-def lift_map_grid(run: RunData, cell_m: float | None = None, sigma_m: float = 75.0):
+def lift_map_grid(run: RunFolder, cell_m: float | None = None, sigma_m: float = 75.0):
     """Accumulated lift-map belief over the RoI: every snapshot's feature adds
     weight x strength_mps as a Gaussian blob (sigma ``sigma_m``) to a grid.
 
@@ -622,7 +527,7 @@ def lift_map_grid(run: RunData, cell_m: float | None = None, sigma_m: float = 75
     return grid, (xe[0], xe[-1], ye[0], ye[-1])
 
 
-def lift_map_figure(run: RunData) -> Figure:
+def lift_map_figure(run: RunFolder) -> Figure:
     """Heat map of the gliders' lift maps summed over the once-a-minute snapshots, with the
     mapped feature positions, faint tracks and the true thermals that were entered."""
     x0, y0, x1, y1 = run.roi_bounds()
@@ -689,7 +594,7 @@ def lift_map_figure(run: RunData) -> Figure:
 # --------------------------------------------------------------------------------------------
 
 
-def thermal_lifecycle_figure(run: RunData) -> Figure:
+def thermal_lifecycle_figure(run: RunFolder) -> Figure:
     """One bar per thermal alive during the mission, birth to death, coloured by core
     strength, in birth order; entered thermals outlined (and their labels bold), their
     entries marked per glider. Time outside the mission is shaded grey."""
@@ -785,7 +690,7 @@ def thermal_lifecycle_figure(run: RunData) -> Figure:
 # --------------------------------------------------------------------------------------------
 
 
-def coverage_grid(run: RunData, cell_m: float = 50.0):
+def coverage_grid(run: RunFolder, cell_m: float = 50.0):
     """Seconds each RoI cell spent inside some camera footprint (1 Hz telemetry: one row is
     one second; overlapping gliders count twice). NaN outside the RoI.
 
@@ -818,7 +723,7 @@ def coverage_grid(run: RunData, cell_m: float = 50.0):
     return counts, (xe[0], xe[-1], ye[0], ye[-1]), frac
 
 
-def coverage_figure(run: RunData) -> Figure:
+def coverage_figure(run: RunFolder) -> Figure:
     """Cells of a 50 m grid seen by some camera footprint (time in view, log scale), with the
     targets alive during the mission: detected ones marked, undetected ones faint."""
     x0, y0, x1, y1 = run.roi_bounds()
@@ -891,7 +796,7 @@ class FigureSpec:
 
     stem: str
     title: str
-    draw: Callable[[RunData], Figure]
+    draw: Callable[[RunFolder], Figure]
     caption: str
 
 

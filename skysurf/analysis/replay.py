@@ -41,11 +41,9 @@ time span; one folder of thermal points with their strength in the description.
 
 from __future__ import annotations
 
-import json
 import math
 import re
 import zipfile
-from dataclasses import dataclass
 from datetime import UTC, datetime, timedelta
 from pathlib import Path
 from typing import Any
@@ -55,11 +53,8 @@ import numpy as np
 import pandas as pd
 
 from skysurf import __version__
-from skysurf.config.loader import load_scenario
-from skysurf.config.scenario import Scenario
-from skysurf.errors import InputError
 from skysurf.geo import GeodeticOrigin
-from skysurf.runfolder.atomic import write_atomic
+from skysurf.runfolder import RunFolder, write_atomic
 from skysurf.world.thermals import lifecycle_tau
 
 __all__ = [
@@ -130,19 +125,6 @@ ATT_TOL_DEG = 0.2
 THERMAL_RADIUS_TOL_M = 1.0
 THERMAL_POS_TOL_M = 5.0
 
-_TELEMETRY_COLUMNS = (
-    "t_s",
-    "glider_id",
-    "x_m",
-    "y_m",
-    "alt_m",
-    "roll_rad",
-    "heading_rad",
-    "state",
-)
-_EVENT_COLUMNS = ("t_s", "glider_id", "kind", "reason", "thermal_id", "target_id")
-_WORLD_COLUMNS = ("id", "kind", "x_m", "y_m", "radius_m", "strength_mps", "birth_s", "life_s")
-
 _TIME_DECIMALS = 2
 
 
@@ -164,57 +146,18 @@ def target_object_id(target_id: int) -> str:
 # --------------------------------------------------------------------------------------------
 
 
-@dataclass(frozen=True)
-class _Run:
-    folder: Path
-    scenario: Scenario
-    origin: GeodeticOrigin
-    duration_s: float
-    telemetry: pd.DataFrame
-    events: pd.DataFrame
-    world: pd.DataFrame
-    summary: dict[str, Any]
-
-    @property
-    def telemetry_dt_s(self) -> float:
-        return 1.0 / float(self.scenario.rates.telemetry_hz)
+def _open(run_dir: str | Path) -> RunFolder:
+    """The run folder (finished or not: a replay needs only the scenario and the tables)."""
+    return RunFolder.open(run_dir, finished=False)
 
 
-def _read_parquet(path: Path, columns: tuple[str, ...], *, optional: bool = False) -> pd.DataFrame:
-    if not path.is_file():
-        if optional:
-            return pd.DataFrame({c: [] for c in columns})
-        raise InputError(path, "missing from the run folder")
-    df = pd.read_parquet(path)
-    missing = [c for c in columns if c not in df.columns]
-    if missing:
-        raise InputError(path, f"missing column(s) {', '.join(missing)}")
-    return df
+def _origin(run: RunFolder) -> GeodeticOrigin:
+    r = run.scenario.region
+    return GeodeticOrigin(r.origin_lat_deg, r.origin_lon_deg, r.ground_alt_m)
 
 
-def _load_run(run_dir: str | Path) -> _Run:
-    folder = Path(run_dir)
-    if not folder.is_dir():
-        raise InputError(folder, "not a run folder")
-    scenario = load_scenario(folder / "scenario.toml")
-    region = scenario.region
-    origin = GeodeticOrigin(region.origin_lat_deg, region.origin_lon_deg, region.ground_alt_m)
-    tel = _read_parquet(folder / "telemetry.parquet", _TELEMETRY_COLUMNS)
-    tel = tel.sort_values(["glider_id", "t_s"], kind="stable").reset_index(drop=True)
-    if "pitch_rad" not in tel.columns:  # runs recorded before pitch was: level attitude
-        tel["pitch_rad"] = 0.0
-    events = _read_parquet(folder / "events.parquet", _EVENT_COLUMNS, optional=True)
-    events = events.sort_values("t_s", kind="stable").reset_index(drop=True)
-    world = _read_parquet(folder / "world.parquet", _WORLD_COLUMNS, optional=True)
-    summary: dict[str, Any] = {}
-    summary_path = folder / "summary.json"
-    if summary_path.is_file():
-        try:
-            summary = json.loads(summary_path.read_text(encoding="utf-8"))
-        except (OSError, ValueError) as exc:
-            raise InputError(summary_path, f"unreadable: {exc}") from None
-    duration_s = float(summary.get("duration_s", scenario.duration_s))
-    return _Run(folder, scenario, origin, duration_s, tel, events, world, summary)
+def _telemetry_dt_s(run: RunFolder) -> float:
+    return 1.0 / float(run.scenario.rates.telemetry_hz)
 
 
 def _offsets_deg(origin: GeodeticOrigin, x_m, y_m) -> tuple[np.ndarray, np.ndarray]:
@@ -273,8 +216,8 @@ class _Frames:
         return out
 
 
-def _glider_lines(run: _Run, frames: _Frames, frame_s: float, removal_s: dict[int, float]):
-    origin = run.origin
+def _glider_lines(run: RunFolder, frames: _Frames, frame_s: float, removal_s: dict[int, float]):
+    origin = _origin(run)
     m_per_deg_lon, m_per_deg_lat = (s * math.pi / 180.0 for s in origin.scale_m_per_rad())
     tols = (
         POS_TOL_M / m_per_deg_lon,
@@ -286,7 +229,7 @@ def _glider_lines(run: _Run, frames: _Frames, frame_s: float, removal_s: dict[in
     )
     decimals = (7, 7, 1, 1, 1, 1)
     angular = (False, False, False, True, True, True)
-    dt = run.telemetry_dt_s
+    dt = _telemetry_dt_s(run)
     for gid, sub in run.telemetry.groupby("glider_id", sort=True):
         gid = int(gid)
         oid = glider_object_id(gid)
@@ -345,9 +288,9 @@ def _glider_lines(run: _Run, frames: _Frames, frame_s: float, removal_s: dict[in
             removal_s[gid] = float(t[-1]) + dt
 
 
-def _thermal_lines(run: _Run, thermals: pd.DataFrame, frames: _Frames, frame_s: float) -> None:
+def _thermal_lines(run: RunFolder, thermals: pd.DataFrame, frames: _Frames, frame_s: float) -> None:
     sc = run.scenario
-    origin = run.origin
+    origin = _origin(run)
     wind_e, wind_n = sc.wind_en_mps
     alt_m = sc.region.ground_alt_m + sc.soaring.z_m
     end_s = run.duration_s
@@ -388,12 +331,12 @@ def _thermal_lines(run: _Run, thermals: pd.DataFrame, frames: _Frames, frame_s: 
         frames.add(t1, f"-{oid}", order=2)
 
 
-def _target_lines(run: _Run, targets: pd.DataFrame, frames: _Frames) -> dict[int, tuple]:
+def _target_lines(run: RunFolder, targets: pd.DataFrame, frames: _Frames) -> dict[int, tuple]:
     alive: dict[int, tuple[float, float]] = {}
     if targets.empty:
         return alive
     alt_m = run.scenario.region.ground_alt_m
-    dlon, dlat = _offsets_deg(run.origin, targets["x_m"], targets["y_m"])
+    dlon, dlat = _offsets_deg(_origin(run), targets["x_m"], targets["y_m"])
     for i, row in enumerate(targets.itertuples(index=False)):
         birth = float(row.birth_s)
         t0, t1 = max(birth, 0.0), min(birth + float(row.life_s), run.duration_s)
@@ -427,9 +370,9 @@ def _bookmark_text(row) -> str:
 
 
 def _event_lines(
-    run: _Run, frames: _Frames, targets_alive: dict[int, tuple], removal_s: dict[int, float]
+    run: RunFolder, frames: _Frames, targets_alive: dict[int, tuple], removal_s: dict[int, float]
 ) -> None:
-    ev = run.events
+    ev = run.events.sort_values("t_s", kind="stable").reset_index(drop=True)
     chosen = ev[ev["kind"].isin(BOOKMARK_KINDS)]
     recoloured: set[int] = set()
     for row in chosen.itertuples(index=False):
@@ -449,9 +392,9 @@ def _event_lines(
                 frames.add(t, f"{target_object_id(tid)},Color={TARGET_SEEN_COLOR}")
 
 
-def _title(run: _Run) -> str:
+def _title(run: RunFolder) -> str:
     sc = run.scenario
-    n = int(run.summary.get("n_gliders", run.telemetry["glider_id"].nunique()))
+    n = run.summary.n_gliders if run.finished else run.telemetry["glider_id"].nunique()
     return f"skysurf {sc.name} / {sc.strategy} / seed {sc.seed} / {n} gliders"
 
 
@@ -464,8 +407,8 @@ def write_acmi(run_dir: str | Path, *, frame_s: float | None = None) -> Path:
     frame = 1.0 if frame_s is None else float(frame_s)
     if not (math.isfinite(frame) and frame > 0.0):
         raise ValueError(f"frame_s must be a positive number of seconds, got {frame_s!r}")
-    run = _load_run(run_dir)
-    origin = run.origin
+    run = _open(run_dir)
+    origin = _origin(run)
     frames = _Frames()
     removal_s: dict[int, float] = {}
     _glider_lines(run, frames, frame, removal_s)
@@ -485,7 +428,7 @@ def write_acmi(run_dir: str | Path, *, frame_s: float | None = None) -> Path:
         f"Author=skysurf,DataSource={_text(f'skysurf {__version__}')}",
     ]
     text = "\n".join(head + frames.render()) + "\n"
-    out = run.folder / ACMI_NAME
+    out = run.path / ACMI_NAME
     write_atomic(out, text.encode("utf-8"))
     return out
 
@@ -654,8 +597,8 @@ def _state_style_id(state: str) -> str:
 
 def write_kml(run_dir: str | Path) -> Path:
     """Write ``tracks.kml`` (Google Earth) into the run folder; return its path."""
-    run = _load_run(run_dir)
-    origin = run.origin
+    run = _open(run_dir)
+    origin = _origin(run)
     sc = run.scenario
     root = ET.Element("kml", {"xmlns": KML_NS})
     doc = _sub(root, "Document")
@@ -679,7 +622,7 @@ def write_kml(run_dir: str | Path) -> Path:
     href = _sub(icon, "Icon")
     _sub(href, "href", "http://maps.google.com/mapfiles/kml/shapes/placemark_circle.png")
 
-    glider_info = {int(g.get("id", -1)): g for g in run.summary.get("gliders", [])}
+    glider_info = {gid: run.glider(gid) for gid in run.glider_ids}
     for gid, sub in run.telemetry.groupby("glider_id", sort=True):
         gid = int(gid)
         folder = _sub(doc, "Folder")
@@ -689,7 +632,7 @@ def write_kml(run_dir: str | Path) -> Path:
             _sub(
                 folder,
                 "description",
-                f"status {info.get('status', '?')}, airborne {info.get('airborne_s', 0):.0f} s",
+                f"status {info.status}, airborne {info.airborne_s:.0f} s",
             )
         t = sub["t_s"].to_numpy(float)
         lat_rad, lon_rad = origin.to_geodetic_rad(
@@ -746,6 +689,6 @@ def write_kml(run_dir: str | Path) -> Path:
         _sub(pt, "coordinates", f"{math.degrees(lon_r):.7f},{math.degrees(lat_r):.7f},0")
     ET.indent(root, space=" ")
     data = ET.tostring(root, encoding="utf-8", xml_declaration=True) + b"\n"
-    out = run.folder / KML_NAME
+    out = run.path / KML_NAME
     write_atomic(out, data)
     return out

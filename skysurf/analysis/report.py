@@ -22,8 +22,8 @@ from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from skysurf.analysis.plots import FIGURES, FigureSpec, RunData, load_run
-from skysurf.runfolder.atomic import write_atomic
+from skysurf.analysis.plots import FIGURES, FigureSpec
+from skysurf.runfolder import RunFolder, Summary, names, write_atomic
 
 __all__ = [
     "REPORT_DIR",
@@ -94,31 +94,34 @@ def _fmt(v, spec: str = "", unit: str = "") -> str:
     return f"{s} {unit}".strip()
 
 
-def run_table(summary: dict) -> Table:
+def run_table(summary: Summary) -> Table:
     """The run-level figures of ``summary.json``."""
     s = summary
-    dur = s.get("duration_s")
     rows = (
-        ("status", _fmt(s.get("status"))),
-        ("scenario", _fmt(s.get("scenario"))),
-        ("strategy", _fmt(s.get("strategy"))),
-        ("seed", _fmt(s.get("seed"))),
-        ("gliders", _fmt(s.get("n_gliders"))),
-        ("duration", _fmt(dur / 3600.0 if dur is not None else None, ".2f", "h")),
-        ("F1 (detection)", _fmt(s.get("F1"), ".3f")),
-        ("F2 (flight time above reserve)", _fmt(s.get("F2"), ".3f", "h")),
-        ("F3 (energy)", _fmt(s.get("F3"), ".1f", "Wh")),
-        ("updrafts spawned", _fmt(s.get("updrafts_spawned"))),
-        ("updrafts detected", _fmt(s.get("updrafts_detected"))),
-        ("updrafts exploited", _fmt(s.get("updrafts_exploited"))),
-        ("targets spawned", _fmt(s.get("targets_spawned"))),
-        ("targets detected (unique)", _fmt(s.get("targets_detected_unique"))),
-        ("wall time", _fmt(s.get("wall_s"), ".1f", "s")),
+        ("status", _fmt(s.status)),
+        ("scenario", _fmt(s.scenario)),
+        ("strategy", _fmt(s.strategy)),
+        ("seed", _fmt(s.seed)),
+        ("gliders", _fmt(s.n_gliders)),
+        ("duration", _fmt(s.duration_s / 3600.0, ".2f", "h")),
+        ("F1 (detection)", _fmt(s.F1, ".3f")),
+        ("F2 (flight time above reserve)", _fmt(s.F2, ".3f", "h")),
+        ("F3 (energy)", _fmt(s.F3, ".1f", "Wh")),
+        ("updrafts spawned", _fmt(s.updrafts_spawned)),
+        ("updrafts detected", _fmt(s.updrafts_detected)),
+        ("updrafts exploited", _fmt(s.updrafts_exploited)),
+        ("targets spawned", _fmt(s.targets_spawned)),
+        ("targets detected (unique)", _fmt(s.targets_detected_unique)),
+        ("wall time", _fmt(s.wall_s, ".1f", "s")),
     )
     return Table("Run", ("quantity", "value"), rows)
 
 
-def glider_table(summary: dict) -> Table:
+def _minutes(v: float | None) -> str:
+    return _fmt(v / 60.0 if v is not None else None, ".1f")
+
+
+def glider_table(summary: Summary) -> Table:
     """One row per glider of ``summary.json``."""
     header = (
         "glider",
@@ -133,42 +136,35 @@ def glider_table(summary: dict) -> Table:
         "updrafts exploited",
         "unique targets",
     )
-    rows = []
-    for g in summary.get("gliders", []):
-
-        def minutes(key: str, g=g) -> str:
-            v = g.get(key)
-            return _fmt(v / 60.0 if v is not None else None, ".1f")
-
-        left = g.get("battery_remaining_frac")
-        rows.append(
-            (
-                _fmt(g.get("id")),
-                _fmt(g.get("status")),
-                minutes("ended_at_s"),
-                minutes("airborne_s"),
-                minutes("thermal_climb_s"),
-                minutes("engine_s"),
-                _fmt(g.get("battery_used_wh"), ".2f"),
-                _fmt(100.0 * left if left is not None else None, ".1f"),
-                _fmt(g.get("updrafts_detected")),
-                _fmt(g.get("updrafts_exploited")),
-                _fmt(g.get("targets_detected_unique")),
-            )
+    rows = tuple(
+        (
+            _fmt(g.id),
+            _fmt(g.status),
+            _minutes(g.ended_at_s),
+            _minutes(g.airborne_s),
+            _minutes(g.thermal_climb_s),
+            _minutes(g.engine_s),
+            _fmt(g.battery_used_wh, ".2f"),
+            _fmt(100.0 * g.battery_remaining_frac, ".1f"),
+            _fmt(g.updrafts_detected),
+            _fmt(g.updrafts_exploited),
+            _fmt(g.targets_detected_unique),
         )
-    return Table("Gliders", header, tuple(rows))
+        for g in summary.gliders
+    )
+    return Table("Gliders", header, rows)
 
 
-def _notes(run: RunData) -> list[str]:
+def _notes(run: RunFolder) -> list[str]:
     out = []
     dur = run.duration_s
-    for g in run.summary.get("gliders", []):
-        if g.get("status", "ok") != "ok":
-            end = g.get("ended_at_s")
+    for g in run.summary.gliders:
+        if g.status != "ok":
+            end = g.ended_at_s
             when = f" at {end / 60.0:.1f} of {dur / 60.0:.1f} min" if end is not None else ""
-            out.append(f"Glider {g['id']} ended{when} ({g['status']}).")
-    if run.summary.get("status", "ok") != "ok":
-        out.append(f"Run status: {run.summary['status']}.")
+            out.append(f"Glider {g.id} ended{when} ({g.status}).")
+    if run.summary.status != "ok":
+        out.append(f"Run status: {run.summary.status}.")
     return out
 
 
@@ -246,18 +242,12 @@ def render_html(page: Page) -> str:
 
 
 def save_figure(fig, path: Path) -> Path:
-    """Save a figure as PNG atomically (temporary name in the same folder, then rename)."""
-    tmp = path.with_name(f".{path.name}.tmp")
-    try:
-        fig.savefig(tmp, format="png")
-        os.replace(tmp, path)
-    finally:
-        tmp.unlink(missing_ok=True)
-    return path
+    """Save a figure as PNG atomically."""
+    return write_atomic(path, fig, format="png")
 
 
 def write_figures(
-    run: RunData, out_dir: Path, specs: Sequence[FigureSpec] = FIGURES, prefix: str = ""
+    run: RunFolder, out_dir: Path, specs: Sequence[FigureSpec] = FIGURES, prefix: str = ""
 ) -> list[tuple[FigureSpec, Path]]:
     """Draw and save each figure of ``specs`` for one run as ``out_dir/<prefix><stem>.png``."""
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -269,13 +259,13 @@ def write_figures(
     return written
 
 
-def run_page(run: RunData, figures: Iterable[tuple[FigureSpec, Path]], base: Path) -> Page:
+def run_page(run: RunFolder, figures: Iterable[tuple[FigureSpec, Path]], base: Path) -> Page:
     """The page of one run; figure paths are made relative to ``base`` (the page's folder)."""
     s = run.summary
     sc = run.scenario
     desc = str(getattr(sc, "description", "") or "").strip()
-    intro = f"Scenario {s.get('scenario', sc.name)!s}" + (f": {desc}" if desc else ".")
-    intro += f" Run folder {run.run_dir.name}."
+    intro = f"Scenario {s.scenario!s}" + (f": {desc}" if desc else ".")
+    intro += f" Run folder {run.path.name}."
     blocks: list[Block] = [Paragraph(intro), run_table(s), glider_table(s)]
     notes = _notes(run)
     if notes:
@@ -283,7 +273,7 @@ def run_page(run: RunData, figures: Iterable[tuple[FigureSpec, Path]], base: Pat
     for spec, path in figures:
         rel = os.path.relpath(path, base).replace(os.sep, "/")
         blocks.append(FigureRef(spec.title, rel, spec.caption))
-    return Page(f"skysurf run report: {run.run_dir.name}", tuple(blocks))
+    return Page(f"skysurf run report: {run.path.name}", tuple(blocks))
 
 
 def write_report(run_dir: str | Path) -> Path:
@@ -296,16 +286,16 @@ def write_report(run_dir: str | Path) -> Path:
 
     if is_campaign_dir(run_dir):
         return write_campaign_report(run_dir)
-    if not (Path(run_dir) / "summary.json").is_file():
+    if not (Path(run_dir) / names.SUMMARY).is_file():
         raise InputError(
             run_dir,
-            "neither a finished run folder (no summary.json) nor a campaign folder"
+            f"neither a finished run folder (no {names.SUMMARY}) nor a campaign folder"
             " (no campaign.json and runs.parquet)",
         )
-    run = load_run(run_dir)
+    run = RunFolder.open(run_dir)
     out = Path(run_dir) / REPORT_DIR
     figures = write_figures(run, out)
     page = run_page(run, figures, out)
-    write_atomic(out / "report.md", render_markdown(page).encode("utf-8"))
-    write_atomic(out / "report.html", render_html(page).encode("utf-8"))
+    write_atomic(out / "report.md", render_markdown(page))
+    write_atomic(out / "report.html", render_html(page))
     return out / "report.md"

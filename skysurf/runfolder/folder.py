@@ -27,7 +27,7 @@ from skysurf.runfolder.rows import (
     columns,
     empty_frame,
 )
-from skysurf.runfolder.summary import Summary
+from skysurf.runfolder.summary import GliderSummary, Summary
 
 __all__ = ["RunFolder", "read_json", "targets_seen_by_several"]
 
@@ -152,3 +152,33 @@ class RunFolder:
     @property
     def targets_seen_by_several(self) -> int:
         return targets_seen_by_several(self.detections)
+
+    # ---- views the readers share -------------------------------------------------------
+    @property
+    def glider_ids(self) -> tuple[int, ...]:
+        """Every glider of the run: the summary's, and any others in the telemetry."""
+        ids = [g.id for g in self.summary.gliders] if self.summary is not None else []
+        ids += [int(i) for i in pd.unique(self.telemetry["glider_id"]) if int(i) not in ids]
+        return tuple(sorted(ids))
+
+    def glider(self, glider_id: int) -> GliderSummary | None:
+        """One glider's summary (None for a glider the summary does not list)."""
+        return self.summary.glider(glider_id) if self.summary is not None else None
+
+    def track(self, glider_id: int) -> pd.DataFrame:
+        """One glider's telemetry rows, in time order (may end before the mission does)."""
+        return self.telemetry[self.telemetry["glider_id"] == glider_id]
+
+    @property
+    def thermals(self) -> pd.DataFrame:
+        return self.world[self.world["kind"] == "thermal"]
+
+    @property
+    def targets(self) -> pd.DataFrame:
+        return self.world[self.world["kind"] == "target"]
+
+    def roi_bounds(self) -> tuple[float, float, float, float]:
+        """(x_min, y_min, x_max, y_max) of the scenario's region of interest (m)."""
+        xs = [p[0] for p in self.scenario.region.polygon_m]
+        ys = [p[1] for p in self.scenario.region.polygon_m]
+        return min(xs), min(ys), max(xs), max(ys)

@@ -19,8 +19,10 @@ from matplotlib.image import AxesImage
 from matplotlib.patches import Rectangle
 
 from skysurf.analysis import plots
-from skysurf.analysis.plots import FIGURES, load_run
+from skysurf.analysis.plots import FIGURES
 from skysurf.analysis.report import REPORT_DIR, write_report
+from skysurf.errors import InputError
+from skysurf.runfolder import RunFolder
 
 REPO = Path(__file__).resolve().parents[2]
 SAMPLE = REPO / "runs" / "sample_quick"
@@ -74,7 +76,7 @@ def reported(pristine, tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def run(pristine):
-    return load_run(pristine)
+    return RunFolder.open(pristine)
 
 
 # --------------------------------------------------------------------------------------------
@@ -322,7 +324,7 @@ def test_coverage_map_covers_the_roi_and_marks_the_detected_targets(run):
     labels = [c.get_label() for c in ax.collections]
     n_det = run.detections.target_id.nunique()
     assert any(lab == f"target detected ({n_det})" for lab in labels)
-    assert n_det == run.summary["targets_detected_unique"]
+    assert n_det == run.summary.targets_detected_unique
     assert _axes_ink(fig, ax) > 0.3
 
 
@@ -348,7 +350,7 @@ def test_a_glider_that_ended_early_still_gets_a_full_report(run_copy):
     assert "diverged" in md and "degraded" in md
     for spec in FIGURES:
         assert (run_copy / REPORT_DIR / f"{spec.stem}.png").stat().st_size > 10_000
-    r = load_run(run_copy)
+    r = RunFolder.open(run_copy)
     fig = plots.altitude_energy_figure(r)
     (a1,) = _by_gid(fig, "alt-1")
     (a2,) = _by_gid(fig, "alt-2")
@@ -377,5 +379,5 @@ def test_a_run_without_targets_maps_or_motor_still_reports(run_copy):
 
 def test_load_run_rejects_an_unfinished_folder(run_copy):
     (run_copy / "summary.json").unlink()
-    with pytest.raises(FileNotFoundError, match=r"summary\.json"):
-        load_run(run_copy)
+    with pytest.raises(InputError, match=r"summary\.json"):
+        RunFolder.open(run_copy)
