@@ -16,8 +16,8 @@ from pathlib import Path
 from skysurf.autopilot.autopilot import Autopilot, Setpoints
 from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.fdm.glider import Glider, InitialState
+from skysurf.interfaces.rates import Rates
 from skysurf.sim.flight import FlightLoop
-from skysurf.sim.rates import Rates
 from skysurf.units import G_MPS2
 from skysurf.world.thermals import ThermalField, mature_thermal
 

@@ -19,8 +19,8 @@ import numpy as np
 
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.fdm.quiet import captured_native_output
+from skysurf.interfaces.rates import Rates
 from skysurf.sim.flight import FlightLoop
-from skysurf.sim.rates import Rates
 from skysurf.world.thermals import ThermalField, ThermalSpawnConfig, spawn_thermals
 
 

@@ -20,6 +20,7 @@ from skysurf.fdm.glider import GliderState
 from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
 from skysurf.guidance.waypoints import bearing_rad
 from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, Occupant, ZoneMap, predict
+from skysurf.units import G_MPS2
 
 
 def motor_pause(
@@ -62,7 +63,7 @@ def occupant_now(r: TrafficReport, t_s: float) -> Occupant:
 
 def turn_rate_rad_s(s: GliderState) -> float:
     """The coordinated turn rate of the glider's bank at its airspeed."""
-    return 9.80665 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0)
+    return G_MPS2 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0)
 
 
 class Zones:

@@ -6,6 +6,7 @@ import argparse
 import json
 
 from skysurf.cli._common import say
+from skysurf.units import DEG_PER_RAD
 
 
 def register(sub) -> None:
@@ -30,7 +31,7 @@ def cmd(args: argparse.Namespace) -> int:
         say(json.dumps(d))
         return 0
     unit = "deg" if result.unit == "rad" else result.unit
-    scale = 57.29577951308232 if result.unit == "rad" else 1.0
+    scale = DEG_PER_RAD if result.unit == "rad" else 1.0
     say(f"{args.channel} step of {result.step * scale:+.3g} {unit} (JSBSim closed loop)")
     say(f"  rise time      {d['rise_time_s']:7.2f} s")
     say(f"  settling time  {d['settling_time_s']:7.2f} s   (bound {d['settle_bound_s']:.0f} s)")

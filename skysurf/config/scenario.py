@@ -35,10 +35,10 @@ from skysurf.autopilot.inner_loops import INNER_LOOPS
 from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.faults import FAULT_KINDS
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
+from skysurf.interfaces.coverage import SweepRule
+from skysurf.interfaces.rates import Rates
 from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.coverage import SweepRule
 from skysurf.registry import Registry, UnknownNameError
-from skysurf.sim.rates import Rates
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
 
 __all__ = [
@@ -217,7 +217,7 @@ class RatesConfig(_Section):
         return self
 
     def as_rates(self) -> Rates:
-        """The loop's :class:`~skysurf.sim.rates.Rates`."""
+        """The loop's :class:`~skysurf.interfaces.rates.Rates`."""
         return Rates(
             fdm_hz=self.fdm_hz,
             wind_hz=self.wind_hz,

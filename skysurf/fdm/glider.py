@@ -24,6 +24,9 @@ from skysurf.fdm.quiet import captured_native_output
 from skysurf.geo import GeodeticOrigin
 from skysurf.units import FT_PER_M, M_PER_FT
 
+JSBSIM_VERSION: str = jsbsim.__version__
+"""The JSBSim release flying the gliders (a run's manifest records it)."""
+
 # JSBSim integrator codes (FGPropagate): 3 = Adams-Bashforth 2nd order.
 INTEGRATORS = {
     "simulation/integrator/rate/rotational": 3,

@@ -22,8 +22,6 @@ import numpy as np
 from numpy.typing import NDArray
 from shapely import contains_xy
 
-G_MPS2 = 9.80665
-
 
 class Track(NamedTuple):
     """A glider's state for prediction (SI; heading true, clockwise; turn rate + = right)."""

@@ -31,7 +31,7 @@ import heapq
 import itertools
 import math
 from collections.abc import Sequence
-from typing import Literal, get_args
+from typing import Literal
 
 import numpy as np
 import shapely
@@ -42,6 +42,7 @@ from shapely.geometry.base import BaseGeometry
 from shapely.geometry.polygon import orient
 from shapely.ops import nearest_points
 
+from skysurf.interfaces.coverage import SWEEP_RULES, SweepRule
 from skysurf.maps.grids import roulette_select
 
 __all__ = [
@@ -232,10 +233,6 @@ def _dedupe(points: list[XY]) -> list[XY]:
 # --------------------------------------------------------------------------------------------
 # sweep
 # --------------------------------------------------------------------------------------------
-
-
-SweepRule = Literal["min_width", "paper"]
-SWEEP_RULES: tuple[str, ...] = get_args(SweepRule)
 
 
 def _sweep_edge(p: Polygon, rule: SweepRule = "min_width") -> float:

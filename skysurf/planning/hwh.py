@@ -44,8 +44,9 @@ import numpy as np
 import shapely
 from numpy.typing import ArrayLike, NDArray
 
+from skysurf.units import G_MPS2
+
 __all__ = [
-    "G_MPS2",
     "Hop",
     "HwHConfig",
     "HwHPlanner",
@@ -55,7 +56,6 @@ __all__ = [
     "predict",
 ]
 
-G_MPS2 = 9.80665
 _FAR_M = 1e12
 _INFEASIBLE = 1e9
 

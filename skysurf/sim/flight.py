@@ -15,7 +15,7 @@ import numpy as np
 
 from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import ALT_RANGE_M, Glider
-from skysurf.sim.rates import Rates
+from skysurf.interfaces.rates import Rates
 from skysurf.world.thermals import ThermalField
 
 MAX_GROUND_SPEED_MPS = 60.0  # bound on how far a glider moves within one advance() call

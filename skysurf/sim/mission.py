@@ -29,16 +29,17 @@ from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.rates import Rates
 from skysurf.planning.hwh import HwHConfig
 from skysurf.runfolder import names
 from skysurf.runfolder.rows import DetectionRow, MapRow, TelemetryRow, WorldRow, frame
 from skysurf.runfolder.summary import ConstraintSummary, GliderSummary, Summary
+from skysurf.seeds import jsbsim_seed, stream
 from skysurf.sensors import radio
 from skysurf.sensors.camera import Camera
 from skysurf.sim.flight import FlightLoop
-from skysurf.sim.rates import Rates
 from skysurf.sim.recorder import Recorder
-from skysurf.sim.seeds import jsbsim_seed, stream
+from skysurf.units import G_MPS2
 from skysurf.world.nofly import NoFlyZones
 from skysurf.world.targets import Target, TargetField, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalField, spawn_thermals
@@ -529,7 +530,7 @@ class Mission:
         c["overlap"] += overlap
         bank_max = math.radians(live[0].glider.metadata.limits.bank_max_deg)
         for s in states:
-            limit = 9.80665 * math.tan(bank_max) / max(s.tas_mps, 1.0)
+            limit = G_MPS2 * math.tan(bank_max) / max(s.tas_mps, 1.0)
             if abs(s.r_radps) > 1.05 * limit:
                 c["turn_viol"] += 1
         reports = [gr.pilot.broadcast(st) for gr, st in zip(live, states, strict=True)]

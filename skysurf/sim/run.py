@@ -14,7 +14,7 @@ from datetime import UTC, datetime
 from pathlib import Path
 
 from skysurf import __version__
-from skysurf.fdm.glider import INTEGRATORS
+from skysurf.fdm.glider import INTEGRATORS, JSBSIM_VERSION
 from skysurf.runfolder import SCHEMA_VERSION, Summary, names, write_atomic, write_json
 
 
@@ -52,14 +52,13 @@ def _git_commit() -> str | None:
 
 
 def manifest(mission, started: datetime) -> dict:
-    import jsbsim
     import numpy
 
     sc = mission.scenario
     return {
         "schema_version": SCHEMA_VERSION,
         "skysurf": __version__,
-        "jsbsim": jsbsim.__version__,
+        "jsbsim": JSBSIM_VERSION,
         "numpy": numpy.__version__,
         "python": platform.python_version(),
         "git_commit": _git_commit(),

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 from skysurf.tuning.problem import TuningProblem
 from skysurf.tuning.reference import OBJECTIVES
 

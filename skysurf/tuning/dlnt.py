@@ -32,7 +32,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 from skysurf.tuning.classifier import ClassifierConfig, DominanceClassifier
 from skysurf.tuning.dominance import (
     DOMINATED,

@@ -24,7 +24,7 @@ from skysurf.errors import FDMDivergedError
 from skysurf.fdm.airframe import Airframe, resolve_airframe
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.guidance.waypoints import Route, bearing_rad
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 from skysurf.tuning.reference import OBJECTIVES, TRACKED, Reference, SegmentMode, Signal
 
 ACTUATORS = (

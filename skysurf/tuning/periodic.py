@@ -15,7 +15,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from skysurf.autopilot.autopilot import Autopilot
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 from skysurf.tuning.reference import TRAIN, Reference
 from skysurf.tuning.space import CHANNELS
 

@@ -13,6 +13,8 @@ from __future__ import annotations
 import enum
 from dataclasses import dataclass, replace
 
+from skysurf.units import RAD_PER_DEG
+
 
 class Signal(enum.Enum):
     """A tracked signal (one objective each, plus control effort)."""
@@ -89,7 +91,7 @@ class Reference:
         )
 
 
-_DEG = 0.017453292519943295
+_DEG = RAD_PER_DEG
 
 TRAIN = Reference(
     name="train",

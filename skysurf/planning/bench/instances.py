@@ -1,7 +1,7 @@
 """Seeded benchmark instances: take-off points, a destination region and random no-fly zones.
 
 Instance ``i`` of seed ``s`` draws from the keyed stream ``bench-paths/i`` of seed ``s``
-(:func:`skysurf.sim.seeds.stream`), so instances do not depend on each other or on how many are
+(:func:`skysurf.seeds.stream`), so instances do not depend on each other or on how many are
 run. The zone generator is passed in by the caller (``skysurf.world.nofly.
 random_irregular_zones``): this package may not import the world (the brain-import rule).
 """
@@ -17,7 +17,7 @@ import numpy as np
 import shapely
 
 from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 
 __all__ = ["Instance", "ZoneMaker", "make_instance", "make_instances"]
 

@@ -38,7 +38,7 @@ from skysurf.planning.bench.ompl_planners import in_fresh_process
 from skysurf.planning.bench.planners import PLANNERS, BenchPlanner
 from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
 from skysurf.planning.hwh import TimedPath
-from skysurf.sim.seeds import stream
+from skysurf.seeds import stream
 
 __all__ = ["InstanceRun", "hwh_config", "plan_problem", "run_instance", "timed_conflict_obstacles"]
 
