@@ -9,8 +9,8 @@ from __future__ import annotations
 
 import math
 
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.state import SensedState
 from skysurf.sensors.vario import LiftDetector, TotalEnergyVario
 
 VARIO_SETTLE_TAUS = 3.0  # vario time constants the lift detector waits after the motor stops
@@ -28,7 +28,7 @@ class EnergySensor:
         self.e_ddot_mps2 = 0.0  # the total energy's second derivative (centring)
         self.lift_onset = False  # the detector fired since the last decision took it
 
-    def update(self, s: GliderState) -> None:
+    def update(self, s: SensedState) -> None:
         """One guidance-rate sample of the vario; netto and the onset flag follow."""
         if s.throttle > 0.0:
             # the motor's energy is no lift: the vario says nothing while it runs and starts

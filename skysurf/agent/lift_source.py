@@ -19,9 +19,9 @@ from skysurf.agent.rules import Thresholds
 from skysurf.agent.traffic import TrafficReport
 from skysurf.cooperation.decision import Criterion
 from skysurf.cooperation.strategies import LiftCandidate, LiftContext, LiftSource, Strategy
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import distance_m
+from skysurf.interfaces.state import SensedState
 from skysurf.maps.lift import LiftMap
 
 LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
@@ -51,7 +51,7 @@ class NoLift:
 
     taken_by: int | None = None
 
-    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+    def find(self, s: SensedState, going: bool, target_id: int | None) -> LiftFix | None:
         return None
 
 
@@ -76,7 +76,7 @@ class MappedLift:
         self.taken_by: int | None = None  # who circles at the lift this glider gave up
         self.last_choice = None  # the last local decision between several lifts
 
-    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+    def find(self, s: SensedState, going: bool, target_id: int | None) -> LiftFix | None:
         """The lift flown to while `going` (dropped once faded or taken), or else the best
         candidate of the map."""
         th = self.th
@@ -146,7 +146,7 @@ class TruthLift:
         self.blocked = blocked
         self.truth: tuple = ()  # (x, y, radius, strength now, remaining s) per live thermal
 
-    def find(self, s: GliderState, going: bool, target_id: int | None) -> LiftFix | None:
+    def find(self, s: SensedState, going: bool, target_id: int | None) -> LiftFix | None:
         accepts = self.strategy.accepts_lift
         ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, self.th)
         best, best_d, best_w = None, None, -1.0

@@ -11,7 +11,7 @@ import numpy as np
 
 from skysurf.agent.messages import FootprintMessage, LiftMessage, TargetMessage
 from skysurf.cooperation.strategies import MessageKind, Strategy
-from skysurf.fdm.glider import GliderState
+from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
 from skysurf.maps.lift import LiftMap
 
@@ -110,7 +110,7 @@ class MissionMemory:
             self.lift_prob.record_lift(f.x_m, f.y_m, t_s)
 
     # ---- targets and coverage ------------------------------------------------------
-    def sense_targets(self, s: GliderState, camera) -> None:
+    def sense_targets(self, s: SensedState, camera) -> None:
         """Record what the camera saw in the mission map, with Alg. 1's rules (lines 11-13):
         a target in view updates the map when at least delta_t has passed since its last
         update and at most tau_t since it was first detected (a new target always does)."""

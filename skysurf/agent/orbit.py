@@ -5,8 +5,8 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass, field
 
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.waypoints import bearing_rad, distance_m
+from skysurf.interfaces.state import SensedState
 
 
 @dataclass
@@ -26,14 +26,14 @@ class Orbit:
         """A full turn (360 deg of heading) is flown."""
         return abs(self.turned_rad) >= 2.0 * math.pi
 
-    def track(self, s: GliderState, netto_mps: float) -> None:
+    def track(self, s: SensedState, netto_mps: float) -> None:
         """One guidance-rate sample: the heading turned since the last, and the lift here."""
         d = (s.heading_rad - self.last_heading_rad + math.pi) % (2 * math.pi) - math.pi
         self.turned_rad += d
         self.last_heading_rad = s.heading_rad
         self.samples.append((s.x_m, s.y_m, netto_mps))
 
-    def climb_mps(self, s: GliderState) -> float | None:
+    def climb_mps(self, s: SensedState) -> float | None:
         """The mean climb since the orbit began (None for the first 5 s)."""
         if s.t_s - self.start_t_s < 5.0:
             return None

@@ -1,6 +1,6 @@
 """One glider's brain: the soaring state machine, and the parts it is made of.
 
-The pilot knows only its own FDM state (`GliderState`), its variometer, what its camera saw
+The pilot knows only its own sensed state (`SensedState`), its variometer, what its camera saw
 and what the others broadcast. Two entry points, called by sim/: `guidance(state)` at
 `guidance_hz` returns an autopilot `Command`; `decide(state, camera)` at the decision rate
 applies the transition rules of `skysurf.agent.rules` and logs every transition with its
@@ -18,7 +18,7 @@ from __future__ import annotations
 import math
 from collections import deque
 from collections.abc import Callable
-from typing import ClassVar, NamedTuple
+from typing import ClassVar
 
 import numpy as np
 from shapely import contains_xy, prepare
@@ -40,13 +40,12 @@ from skysurf.agent.traffic import (
     crowded_circling,
     must_yield,
 )
-from skysurf.autopilot.autopilot import Setpoints
-from skysurf.autopilot.modes import FlightMode, LateralMode
 from skysurf.cooperation.strategies import LiftSource, SpeedContext
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.centring import CentringLaw, circling_radius_m, turn_radius_m
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import Route, bearing_rad
+from skysurf.interfaces.control import Command, FlightMode, LateralMode, Setpoints
+from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import MissionMap
 from skysurf.maps.lift import LiftMap
 from skysurf.planning.coverage import swath_width_m
@@ -65,14 +64,6 @@ HEADING_STATES = frozenset(
         SoarState.SEARCHING_ORBIT,
     }
 )
-
-
-class Command(NamedTuple):
-    """What guidance asks of the autopilot this tick."""
-
-    mode: FlightMode
-    lateral: LateralMode
-    setpoints: Setpoints
 
 
 def _heading_command(mode: FlightMode, airspeed_mps: float, heading_rad: float) -> Command:
@@ -227,14 +218,14 @@ class Pilot:
         return out[::-1]
 
     # ---- guidance (guidance_hz) --------------------------------------------------------
-    def guidance(self, s: GliderState) -> Command:
+    def guidance(self, s: SensedState) -> Command:
         """Sense (vario), track the orbit, and return the autopilot command for this tick."""
         self.energy.update(s)
         if self._orbit is not None:
             self._orbit.track(s, self.energy.netto_mps)
         return self._COMMANDS[self.state](self, s)
 
-    def _cmd_engine(self, s: GliderState) -> Command:
+    def _cmd_engine(self, s: SensedState) -> Command:
         """A powered climb flies on along the route."""
         pos, hop = (s.x_m, s.y_m), self.guard.hop
         self.route.advance(pos)
@@ -244,14 +235,14 @@ class Pilot:
         mode = FlightMode.GLIDE if self.guard.motor_paused else FlightMode.POWERED_CLIMB
         return _heading_command(mode, v, heading)
 
-    def _cmd_mission_ended(self, s: GliderState) -> Command:
+    def _cmd_mission_ended(self, s: SensedState) -> Command:
         """At the reserve: glide to the RoI's centre at best glide."""
         hop = self.guard.hop
         heading = hop.heading_rad if hop else bearing_rad((s.x_m, s.y_m), self._centroid)
         v = hop.airspeed_mps if hop else self.polar.best_glide_mps
         return _heading_command(FlightMode.GLIDE, v, heading)
 
-    def _cmd_circle(self, s: GliderState) -> Command:
+    def _cmd_circle(self, s: SensedState) -> Command:
         """A fixed bank for the evaluation orbit; the centring law in a climb (twice the
         radius while chasing weak lift)."""
         st = self.state
@@ -266,7 +257,7 @@ class Pilot:
             )
         return Command(FlightMode.GLIDE, LateralMode.BANK, Setpoints(airspeed_mps=v, bank_rad=bank))
 
-    def _cmd_searching_orbit(self, s: GliderState) -> Command:
+    def _cmd_searching_orbit(self, s: SensedState) -> Command:
         """Circle the mapped centre where the lift was expected, at best glide."""
         o, hop = self._orbit, self.guard.hop
         if o is None:
@@ -277,7 +268,7 @@ class Pilot:
             heading, v = hop.heading_rad, hop.airspeed_mps
         return _heading_command(FlightMode.GLIDE, v, heading)
 
-    def _cmd_glide(self, s: GliderState) -> Command:
+    def _cmd_glide(self, s: SensedState) -> Command:
         """Navigation: glide to the route's next waypoint (or the mapped lift) at the
         strategy's search speed; back inside the RoI via the route (inside by construction)."""
         st, pos, hop = self.state, (s.x_m, s.y_m), self.guard.hop
@@ -295,7 +286,7 @@ class Pilot:
         v = self.strategy.search_airspeed_mps(self.polar, ctx)
         return _heading_command(FlightMode.GLIDE, v, bearing_rad(pos, target))
 
-    _COMMANDS: ClassVar[dict[SoarState, Callable[[Pilot, GliderState], Command]]] = {
+    _COMMANDS: ClassVar[dict[SoarState, Callable[[Pilot, SensedState], Command]]] = {
         SoarState.ENGINE: _cmd_engine,
         SoarState.MISSION_ENDED: _cmd_mission_ended,
         SoarState.FIRST_TURN: _cmd_circle,
@@ -312,7 +303,7 @@ class Pilot:
         return orbit_heading(pos, centre, radius_m, self.turn_direction)
 
     # ---- decisions (decision rate) -----------------------------------------------------
-    def decide(self, s: GliderState, camera=None) -> list[Transition]:
+    def decide(self, s: SensedState, camera=None) -> list[Transition]:
         """Apply Alg. 1's rules once; returns the transitions made (usually none)."""
         if camera is not None:
             self.memory.sense_targets(s, camera)
@@ -351,7 +342,7 @@ class Pilot:
     def _priority_at(self, t_s: float) -> Callable[[], np.ndarray]:
         return lambda: self.memory.priority(t_s)
 
-    def _destination_xy(self, s: GliderState) -> tuple[float, float]:
+    def _destination_xy(self, s: SensedState) -> tuple[float, float]:
         """Where the state flown is headed (HwH's goal for this hop)."""
         st = self.state
         if st is SoarState.MISSION_ENDED:
@@ -377,7 +368,7 @@ class Pilot:
             return 0.0, False
         return (h[-1] - h[0]) / (len(h) - 1), full
 
-    def _situation(self, s: GliderState) -> Situation:
+    def _situation(self, s: SensedState) -> Situation:
         inside = bool(contains_xy(self._inside, s.x_m, s.y_m))
         well_inside = bool(contains_xy(self._well_inside, s.x_m, s.y_m))
         climb, full = self._climb_avg()
@@ -434,7 +425,7 @@ class Pilot:
         return bool(self.zones.distance_m(x_m, y_m) < reach + self.cfg.zone_margin_m)
 
     # ---- lift ----------------------------------------------------------------------------
-    def _mapped_lift(self, s: GliderState) -> tuple[float | None, bool]:
+    def _mapped_lift(self, s: SensedState) -> tuple[float | None, bool]:
         """The lift source's lift to head for: (distance, arrived), or (None, False)."""
         going = self.state is SoarState.GO_TO_MAPPED_LIFT
         fix = self.lift_source.find(s, going, self._target_feature)
@@ -462,10 +453,10 @@ class Pilot:
             raise RuntimeError("only the oracle strategy may be handed the truth")
         self.lift_source.truth = thermals
 
-    def _orbit_w_c(self, s: GliderState) -> float | None:
+    def _orbit_w_c(self, s: SensedState) -> float | None:
         return self._orbit.climb_mps(s) if self._orbit is not None else None
 
-    def _on_leave(self, s: GliderState, to: SoarState) -> None:
+    def _on_leave(self, s: SensedState, to: SoarState) -> None:
         """Book-keeping when leaving a state: evaluate a first turn, update the lift map."""
         memory, kept = self.memory, to in (SoarState.EXPLOIT, SoarState.CHASE_LIFT)
         if self.state is SoarState.FIRST_TURN and self._orbit is not None:
@@ -486,11 +477,11 @@ class Pilot:
         if to in NAVIGATION and to is not SoarState.GO_TO_MAPPED_LIFT:
             self._target_feature = None
 
-    def _core_estimate(self, s: GliderState) -> tuple[float, float]:
+    def _core_estimate(self, s: SensedState) -> tuple[float, float]:
         """Where the evaluation orbit felt the lift (here, without an orbit)."""
         return self._orbit.core_xy() if self._orbit is not None else (s.x_m, s.y_m)
 
-    def _switch(self, s: GliderState, to: SoarState, reason: str) -> None:
+    def _switch(self, s: SensedState, to: SoarState, reason: str) -> None:
         if to is self.state:
             return
         frm = self.state
@@ -523,7 +514,7 @@ class Pilot:
         self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))
 
     # ---- traffic (every strategy: collision avoidance is safety, not cooperation) -----
-    def broadcast(self, s: GliderState) -> TrafficReport:
+    def broadcast(self, s: SensedState) -> TrafficReport:
         """This glider's state as the others hear it."""
         return TrafficReport(
             self.id,

@@ -16,9 +16,9 @@ from shapely.geometry import Point as _point
 from shapely.geometry import Polygon
 
 from skysurf.agent.traffic import TrafficReport
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
 from skysurf.guidance.waypoints import bearing_rad
+from skysurf.interfaces.state import SensedState
 from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, Occupant, ZoneMap, predict
 from skysurf.units import G_MPS2
 
@@ -61,7 +61,7 @@ def occupant_now(r: TrafficReport, t_s: float) -> Occupant:
     )
 
 
-def turn_rate_rad_s(s: GliderState) -> float:
+def turn_rate_rad_s(s: SensedState) -> float:
     """The coordinated turn rate of the glider's bank at its airspeed."""
     return G_MPS2 * math.tan(s.roll_rad) / max(s.tas_mps, 1.0)
 
@@ -107,7 +107,7 @@ class SeparationGuard:
 
     def plan(
         self,
-        s: GliderState,
+        s: SensedState,
         on_heading: bool,
         traffic: Sequence[TrafficReport],
         destination_xy: Callable[[], tuple[float, float]],
@@ -162,7 +162,7 @@ class SeparationGuard:
             (s.x_m, s.y_m, s.alt_m), near, lower, self.avoid_cfg.separation_m + 10.0
         )
 
-    def _check(self, s: GliderState, own: Occupant, others, dest_xy) -> None:
+    def _check(self, s: SensedState, own: Occupant, others, dest_xy) -> None:
         """The short-horizon check of the heading about to be flown (guidance.avoidance),
         against every glider near (both sides act, each preferring a turn to the right);
         an evasion replaces HwH's hop while the planned heading would break R_safe."""

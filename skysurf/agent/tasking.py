@@ -20,8 +20,8 @@ from shapely.ops import nearest_points
 
 from skysurf.agent.states import SoarState, Task
 from skysurf.cooperation.strategies import RouteRequest, Strategy
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.waypoints import Route
+from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import Grid
 from skysurf.planning.coverage import (
     SweepRule,
@@ -107,7 +107,7 @@ class Tasking:
         self.route = Route()
         self.sub_mission_done = False
 
-    def next_task(self, s: GliderState, priority: Callable[[], np.ndarray], traffic) -> None:
+    def next_task(self, s: SensedState, priority: Callable[[], np.ndarray], traffic) -> None:
         """The task after a finished route: the manager's to decide (meanwhile the same one
         again) when it coordinates, else the next of Alg. 2's cycle."""
         if self.strategy.coordinated:  # the manager decides what comes next (level 3)
@@ -118,7 +118,7 @@ class Tasking:
         self.task = TASK_CYCLE[self.task_index]
         self.new_route(s, priority, traffic)
 
-    def new_route(self, s: GliderState, priority: Callable[[], np.ndarray], traffic) -> None:
+    def new_route(self, s: SensedState, priority: Callable[[], np.ndarray], traffic) -> None:
         """Plan the current task's waypoints from here (`priority`: the exploration map)."""
         pos = (s.x_m, s.y_m)
         own = self.strategy.plan_route(
@@ -144,7 +144,7 @@ class Tasking:
             pts = [p for p in pts if not self.keep_out(p[0], p[1])]
         self.route = Route.of(pts)
 
-    def _task_waypoints(self, s: GliderState, priority: Callable[[], np.ndarray]) -> list:
+    def _task_waypoints(self, s: SensedState, priority: Callable[[], np.ndarray]) -> list:
         pos = (s.x_m, s.y_m)
         if self.task is Task.SWEEP:
             angle = None

@@ -8,10 +8,12 @@ from __future__ import annotations
 
 import math
 from collections.abc import Mapping
-from typing import NamedTuple
 
-from skysurf.autopilot.modes import FlightMode, LateralMode, channel_modes
+from skysurf.autopilot.modes import channel_modes
 from skysurf.fdm.glider import Glider
+from skysurf.interfaces.control import FlightMode, LateralMode, Setpoints
+
+__all__ = ["GAINS", "MODE_PROPS", "OUTPUTS", "SETPOINTS", "Autopilot", "Setpoints"]
 
 # Every gain property, by channel (the DLnT tuner and the step-response tool use these).
 GAINS: dict[str, tuple[str, ...]] = {
@@ -44,16 +46,6 @@ OUTPUTS = (
     "ap/rudder-cmd-norm",
     "ap/throttle-cmd-norm",
 )
-
-
-class Setpoints(NamedTuple):
-    """What guidance asks of the autopilot (SI; None leaves a value unchanged)."""
-
-    bank_rad: float | None = None
-    heading_rad: float | None = None
-    pitch_rad: float | None = None
-    altitude_m: float | None = None
-    airspeed_mps: float | None = None
 
 
 class Autopilot:

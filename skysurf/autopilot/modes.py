@@ -1,24 +1,15 @@
-"""Autopilot flight modes and how they map onto the XML channels' mode properties."""
+"""How the flight modes map onto the XML channels' mode properties.
+
+The modes themselves are interface types (:mod:`skysurf.interfaces.control`), re-exported here.
+"""
 
 from __future__ import annotations
 
 import enum
 
+from skysurf.interfaces.control import FlightMode, LateralMode
 
-class FlightMode(enum.Enum):
-    """What the elevator and throttle do (the paper's glide / engine phases)."""
-
-    OFF = "off"  # hands off: every autopilot output is 0
-    GLIDE = "glide"  # airspeed (or pitch) on elevator, prop folded
-    POWERED_LEVEL = "powered_level"  # altitude on elevator, airspeed on throttle
-    POWERED_CLIMB = "powered_climb"  # airspeed on elevator, fixed climb throttle
-
-
-class LateralMode(enum.Enum):
-    """What the ailerons hold."""
-
-    BANK = 0
-    HEADING = 1
+__all__ = ["FlightMode", "LateralMode", "PitchSource", "ThrottleSource", "channel_modes"]
 
 
 class PitchSource(enum.IntEnum):

@@ -13,7 +13,6 @@ import math
 from collections.abc import Iterable
 from dataclasses import dataclass
 from pathlib import Path
-from typing import NamedTuple
 
 import jsbsim
 
@@ -22,7 +21,8 @@ from skysurf.fdm.airframe import Airframe, resolve_airframe
 from skysurf.fdm.catalogue import BY_KEY, CATALOGUE, PropertySpec
 from skysurf.fdm.quiet import captured_native_output
 from skysurf.geo import GeodeticOrigin
-from skysurf.units import FT_PER_M, M_PER_FT
+from skysurf.interfaces.state import GliderState
+from skysurf.units import FT_PER_M, KG_PER_SLUG, M_PER_FT
 
 JSBSIM_VERSION: str = jsbsim.__version__
 """The JSBSim release flying the gliders (a run's manifest records it)."""
@@ -54,32 +54,6 @@ class InitialState:
     heading_rad: float = 0.0
     bank_rad: float = 0.0
     flight_path_rad: float = 0.0
-
-
-class GliderState(NamedTuple):
-    """A glider's state in SI, local frame (x east, y north, up)."""
-
-    t_s: float
-    x_m: float
-    y_m: float
-    alt_m: float
-    tas_mps: float
-    ve_mps: float
-    vn_mps: float
-    vu_mps: float
-    roll_rad: float
-    pitch_rad: float
-    heading_rad: float
-    p_radps: float
-    q_radps: float
-    r_radps: float
-    alpha_rad: float
-    beta_rad: float
-    throttle: float
-    motor_current_a: float
-    battery_power_w: float
-    battery_used_wh: float
-    battery_soc: float
 
 
 class _Node:
@@ -374,6 +348,10 @@ class Glider:
             g[19](),
             g[20](),
         )
+
+    def mass_kg(self) -> float:
+        """The aircraft's mass now (JSBSim's inertia/mass-slugs, in kg)."""
+        return self.get("inertia/mass-slugs") * KG_PER_SLUG
 
     @property
     def jsbsim(self):

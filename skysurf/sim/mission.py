@@ -18,7 +18,7 @@ from typing import Any
 from shapely import contains_xy, prepare
 from shapely.geometry import Polygon
 
-from skysurf.agent.pilot import Command, Pilot, PilotConfig
+from skysurf.agent.pilot import Pilot, PilotConfig
 from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
 from skysurf.agent.traffic import StackingRules
@@ -29,7 +29,9 @@ from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import Glider, InitialState
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.control import Command
 from skysurf.interfaces.rates import Rates
+from skysurf.interfaces.state import SensedState
 from skysurf.planning.hwh import HwHConfig
 from skysurf.runfolder import names
 from skysurf.runfolder.rows import DetectionRow, MapRow, TelemetryRow, WorldRow, frame
@@ -37,6 +39,7 @@ from skysurf.runfolder.summary import ConstraintSummary, GliderSummary, Summary
 from skysurf.seeds import jsbsim_seed, stream
 from skysurf.sensors import radio
 from skysurf.sensors.camera import Camera
+from skysurf.sensors.sensed import StateSensor
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.recorder import Recorder
 from skysurf.units import G_MPS2
@@ -76,6 +79,11 @@ class GliderRun:
     targets_seen: set[int] = field(default_factory=set)
     thermal_id: int = -1  # the true thermal of the current soaring episode (truth side)
     tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
+    sensor: StateSensor = field(default_factory=StateSensor)  # truth -> the brain's view
+
+    def sensed(self) -> SensedState:
+        """The glider's state as its brain may read it, through its sensors."""
+        return self.sensor.sense(self.glider.state())
 
 
 def independent_pattern(seed: int, glider_name: str) -> str:
@@ -133,7 +141,7 @@ class Mission:
             self._glider(i, s) for i, s in enumerate(glider_starts(sc)[: sc.gliders.count])
         ]
         # the airframe's mass (kg, constant: no fuel), recorded with every telemetry row
-        self._mass_kg = self.runs[0].glider.get("inertia/mass-slugs") * 14.593902937
+        self._mass_kg = self.runs[0].glider.mass_kg()
         self.loop = FlightLoop(
             [gr.glider for gr in self.runs],
             self.field,
@@ -336,8 +344,7 @@ class Mission:
         rec = self.recorder
         wall0 = time.perf_counter()
         for gr in self.runs:
-            s = gr.glider.state()
-            self._apply(gr, gr.pilot.guidance(s))
+            self._apply(gr, gr.pilot.guidance(gr.sensed()))
             rec.event(
                 0.0, gr.index + 1, "start", to_state=gr.pilot.state.value, reason="mission start"
             )
@@ -350,7 +357,7 @@ class Mission:
             if gr.status == "ok":
                 s = gr.glider.state()
                 where[i] = (s.x_m, s.y_m, s.alt_m)
-                self._apply(gr, gr.pilot.guidance(s))
+                self._apply(gr, gr.pilot.guidance(gr.sensor.sense(s)))
             else:
                 where[i] = None
 
@@ -464,7 +471,7 @@ class Mission:
             cam = self.camera.observe(self.target_field, s.x_m, s.y_m, agl, t_s)
             pilot = gr.pilot
             before = pilot.state
-            for tr in pilot.decide(s, cam):
+            for tr in pilot.decide(gr.sensor.sense(s), cam):
                 self._on_transition(gr, tr, s, t_s)
             for tid in cam.target_ids:
                 rec.detections.append(DetectionRow(t_s, gid, tid))
@@ -533,7 +540,8 @@ class Mission:
             limit = G_MPS2 * math.tan(bank_max) / max(s.tas_mps, 1.0)
             if abs(s.r_radps) > 1.05 * limit:
                 c["turn_viol"] += 1
-        reports = [gr.pilot.broadcast(st) for gr, st in zip(live, states, strict=True)]
+        sensed = [gr.sensor.sense(st) for gr, st in zip(live, states, strict=True)]
+        reports = [gr.pilot.broadcast(s) for gr, s in zip(live, sensed, strict=True)]
         for i, gr in enumerate(live):
             peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
             gr.pilot.receive_traffic(
@@ -692,7 +700,7 @@ class _Manager:
         for gr in self.m.runs:
             if gr.status != "ok":
                 continue
-            s, p = gr.glider.state(), gr.pilot
+            s, p = gr.sensed(), gr.pilot
             out.append(
                 self.mgr.GliderStatus(
                     gr.index + 1,
@@ -797,7 +805,7 @@ class _Manager:
 
     def _lost_status(self, gid: int):
         gr = self.m.runs[gid - 1]
-        s, p = gr.glider.state(), gr.pilot
+        s, p = gr.sensed(), gr.pilot
         return self.mgr.GliderStatus(
             gid,
             s.x_m,

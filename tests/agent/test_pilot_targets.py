@@ -11,16 +11,16 @@ from shapely.geometry import box
 from skysurf.agent.messages import FootprintMessage, TargetMessage
 from skysurf.agent.pilot import Pilot, PilotConfig
 from skysurf.cooperation.strategies import MISSION_KINDS, STRATEGIES
-from skysurf.fdm.glider import GliderState
 from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.state import SensedState
 from skysurf.sensors.camera import CameraObservation
 
 SHARES_MISSION = replace(STRATEGIES["non-cooperative"], shares=MISSION_KINDS)
 POLAR = PolarModel((7.0, 8.0, 10.0, 12.0), (0.48, 0.50, 0.68, 1.05), 6.8)
 
 
-def state(t_s: float) -> GliderState:
-    return GliderState(t_s, 500.0, 500.0, 500.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
+def state(t_s: float) -> SensedState:
+    return SensedState(t_s, 500.0, 500.0, 500.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
 
 
 def test_target_updates_follow_delta_t_and_tau_t():
@@ -67,8 +67,8 @@ def test_a_pilot_that_does_not_share_sends_nothing():
     assert p.take_mission_outbox() == [] and p.take_outbox() == []
 
 
-def _low(t_s: float) -> GliderState:
-    return GliderState(t_s, 500.0, 500.0, 300.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
+def _low(t_s: float) -> SensedState:
+    return SensedState(t_s, 500.0, 500.0, 300.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 1.0)
 
 
 def test_the_local_decision_weighs_mapped_lifts_with_the_xi_metrics():
