@@ -16,12 +16,12 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from skysurf.agent.rules import Thresholds
-from skysurf.agent.traffic import TrafficReport
 from skysurf.cooperation.decision import Criterion
 from skysurf.cooperation.strategies import LiftCandidate, LiftContext, LiftSource, Strategy
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import distance_m
 from skysurf.interfaces.state import SensedState
+from skysurf.interfaces.traffic import Track
 from skysurf.maps.lift import LiftMap
 
 LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
@@ -32,7 +32,7 @@ LIFT_CRITERIA = (
 )
 
 Blocked = Callable[[float, float, float, float], bool]  # x, y, radius, altitude
-Taken = Callable[[float, float, float], "TrafficReport | None"]  # x, y, altitude
+Taken = Callable[[float, float, float], "Track | None"]  # x, y, altitude
 
 
 @dataclass(frozen=True)

@@ -35,17 +35,18 @@ from skysurf.agent.separation import SeparationGuard, Zones, turn_rate_rad_s
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
 from skysurf.agent.tasking import TASK_CYCLE, Tasking
 from skysurf.agent.traffic import (
-    TrafficReport,
     crowded,
     crowded_circling,
     must_yield,
 )
+from skysurf.cooperation.patterns import Pattern
 from skysurf.cooperation.strategies import LiftSource, SpeedContext
 from skysurf.guidance.centring import CentringLaw, circling_radius_m, turn_radius_m
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.guidance.waypoints import Route, bearing_rad
 from skysurf.interfaces.control import Command, FlightMode, LateralMode, Setpoints
 from skysurf.interfaces.state import SensedState
+from skysurf.interfaces.traffic import Track
 from skysurf.maps.grids import MissionMap
 from skysurf.maps.lift import LiftMap
 from skysurf.planning.coverage import swath_width_m
@@ -87,7 +88,7 @@ class Pilot:
         task_offset: int = 0,
         sweep_direction: int = 1,
         turn_direction: int = 1,
-        pattern: str | None = None,
+        pattern: Pattern | None = None,
     ):
         self.id = glider_id
         self.cfg = cfg = config
@@ -139,7 +140,7 @@ class Pilot:
             self._lift_blocked,
             self._taken,
         )
-        self.traffic: list[TrafficReport] = []  # the others' broadcast states, last tick
+        self.traffic: list[Track] = []  # the others' broadcast states, last tick
         self._alt_history: deque[float] = deque(maxlen=int(cfg.thresholds.weak_window_s) + 1)
         self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
@@ -201,7 +202,7 @@ class Pilot:
     def hwh_calls(self) -> int:
         return self.guard.hwh_calls
 
-    def assign(self, area: Polygon, task: Task, pattern: str | None = None) -> None:
+    def assign(self, area: Polygon, task: Task, pattern: Pattern | None = None) -> None:
         """The manager's assignment: a (sub-)area, a task and a pattern ("sweep+1@90",
         "expand_sweep-1", "explore_global#2"); the route is re-planned at the next decision."""
         self.tasking.assign(area, task, pattern)
@@ -443,7 +444,7 @@ class Pilot:
             return True
         return bool(self.traffic) and self._taken(x_m, y_m, alt_m) is not None
 
-    def _taken(self, x_m: float, y_m: float, alt_m: float) -> TrafficReport | None:
+    def _taken(self, x_m: float, y_m: float, alt_m: float) -> Track | None:
         """The glider circling at this lift within the stacking band, if any."""
         return crowded_circling(self.id, (x_m, y_m, alt_m), self.traffic, self.cfg.stacking)
 
@@ -514,11 +515,9 @@ class Pilot:
         self.transitions.append(Transition(s.t_s, self.id, frm, to, reason))
 
     # ---- traffic (every strategy: collision avoidance is safety, not cooperation) -----
-    def broadcast(self, s: SensedState) -> TrafficReport:
+    def broadcast(self, s: SensedState) -> Track:
         """This glider's state as the others hear it."""
-        return TrafficReport(
-            self.id,
-            s.t_s,
+        return Track(
             s.x_m,
             s.y_m,
             s.alt_m,
@@ -526,11 +525,13 @@ class Pilot:
             s.tas_mps,
             s.vu_mps,
             turn_rate_rad_s(s),
-            self.state in CIRCLING,
-            self.circling_since_s,
+            glider_id=self.id,
+            t_s=s.t_s,
+            circling=self.state in CIRCLING,
+            circling_since_s=self.circling_since_s,
         )
 
-    def receive_traffic(self, reports: list[TrafficReport]) -> None:
+    def receive_traffic(self, reports: list[Track]) -> None:
         """The broadcast states heard this tick (within radio range; own report ignored)."""
         self.traffic = [r for r in reports if r.glider_id != self.id]
 

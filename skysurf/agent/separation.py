@@ -15,11 +15,11 @@ from shapely import contains_xy, prepare, union_all
 from shapely.geometry import Point as _point
 from shapely.geometry import Polygon
 
-from skysurf.agent.traffic import TrafficReport
-from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, Track, resolve
+from skysurf.guidance.avoidance import AvoidanceConfig, Resolution, resolve
 from skysurf.guidance.waypoints import bearing_rad
 from skysurf.interfaces.state import SensedState
-from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, Occupant, ZoneMap, predict
+from skysurf.interfaces.traffic import Track
+from skysurf.planning.hwh import Hop, HwHConfig, HwHPlanner, ZoneMap, predict
 from skysurf.units import G_MPS2
 
 
@@ -44,20 +44,18 @@ def motor_pause(
     return False
 
 
-def occupant_now(r: TrafficReport, t_s: float) -> Occupant:
-    """A broadcast state as HwH's occupant, propagated from its report time to ``t_s``."""
-    occ = Occupant(
-        r.x_m, r.y_m, r.z_m, r.heading_rad, r.airspeed_mps, r.climb_mps, r.turn_rate_rad_s
-    )
+def occupant_now(r: Track, t_s: float) -> Track:
+    """A broadcast state propagated from its report time to ``t_s`` (HwH's occupant)."""
     dt = t_s - r.t_s
     if dt <= 0.0:
-        return occ
-    x, y, z = predict(occ, [dt])[0]
-    return occ._replace(
+        return r
+    x, y, z = predict(r, [dt])[0]
+    return r._replace(
         x_m=float(x),
         y_m=float(y),
         z_m=float(z),
         heading_rad=r.heading_rad + r.turn_rate_rad_s * dt,
+        t_s=t_s,
     )
 
 
@@ -109,7 +107,7 @@ class SeparationGuard:
         self,
         s: SensedState,
         on_heading: bool,
-        traffic: Sequence[TrafficReport],
+        traffic: Sequence[Track],
         destination_xy: Callable[[], tuple[float, float]],
     ) -> None:
         """One step of HwH when another glider can come within reach over the horizon or a
@@ -123,9 +121,9 @@ class SeparationGuard:
             return
         cfg = self.planner.cfg
         horizon_s = cfg.look_ahead_s(max(s.tas_mps, cfg.v_min_mps))
-        near: list[Occupant] = []  # every glider within reach (the separation check)
-        give_way_to: list[Occupant] = []  # HwH plans around these (right of way)
-        lower: list[Occupant] = []  # gliders of lower id (a powered climb pauses for them)
+        near: list[Track] = []  # every glider within reach (the separation check)
+        give_way_to: list[Track] = []  # HwH plans around these (right of way)
+        lower: list[Track] = []  # gliders of lower id (a powered climb pauses for them)
         for r in traffic:
             reach = (cfg.v_max_mps + r.airspeed_mps) * horizon_s + cfg.separation_m
             if abs(r.x_m - s.x_m) >= reach or abs(r.y_m - s.y_m) >= reach:
@@ -147,9 +145,7 @@ class SeparationGuard:
             self.evasion = None
             return
         dx, dy = destination_xy()
-        own = Occupant(
-            s.x_m, s.y_m, s.alt_m, s.heading_rad, s.tas_mps, s.vu_mps, turn_rate_rad_s(s)
-        )
+        own = Track(s.x_m, s.y_m, s.alt_m, s.heading_rad, s.tas_mps, s.vu_mps, turn_rate_rad_s(s))
         # with no zone in sight and nobody within reach of any hop, HwH would fly the
         # straight leg ("free"): its own gate, asked first, spares the call
         if zones_near or self.planner.may_conflict(own, give_way_to):
@@ -162,7 +158,7 @@ class SeparationGuard:
             (s.x_m, s.y_m, s.alt_m), near, lower, self.avoid_cfg.separation_m + 10.0
         )
 
-    def _check(self, s: SensedState, own: Occupant, others, dest_xy) -> None:
+    def _check(self, s: SensedState, own: Track, others, dest_xy) -> None:
         """The short-horizon check of the heading about to be flown (guidance.avoidance),
         against every glider near (both sides act, each preferring a turn to the right);
         an evasion replaces HwH's hop while the planned heading would break R_safe."""
@@ -179,8 +175,8 @@ class SeparationGuard:
             v = s.tas_mps
         z = self.zones
         res = resolve(
-            Track(*own),
-            [Track(*o) for o in near],
+            own,
+            near,
             heading,
             v,
             acfg,

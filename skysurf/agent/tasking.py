@@ -19,6 +19,7 @@ from shapely.geometry import Polygon
 from shapely.ops import nearest_points
 
 from skysurf.agent.states import SoarState, Task
+from skysurf.cooperation.patterns import Pattern
 from skysurf.cooperation.strategies import RouteRequest, Strategy
 from skysurf.guidance.waypoints import Route
 from skysurf.interfaces.state import SensedState
@@ -53,7 +54,7 @@ class Tasking:
         area: Polygon | None = None,
         task_offset: int = 0,
         sweep_direction: int = 1,
-        pattern: str | None = None,
+        pattern: Pattern | None = None,
         keep_out: Callable[[float, float], bool] | None = None,
     ):
         self.id = glider_id
@@ -73,16 +74,13 @@ class Tasking:
         self.route = Route()
         self.waypoint_region = region.buffer(-waypoint_inset_m)
         prepare(self.waypoint_region)
-        self.pattern: str | None = None
+        self.pattern: Pattern | None = None
         self.sweep_angle_offset_rad = 0.0
-        if pattern is not None:  # a first coverage pattern ("sweep-1@90"): task, turn, lanes
-            from skysurf.cooperation.manager import parse_pattern
-
-            spec = parse_pattern(pattern)
-            self.task_index = TASK_CYCLE.index(spec.task)
-            self.task = spec.task
-            self.sweep_direction = spec.direction or self.sweep_direction
-            self.sweep_angle_offset_rad = math.radians(spec.angle_offset_deg)
+        if pattern is not None:  # a first coverage pattern (sweep-1@90): task, turn, lanes
+            self.task_index = TASK_CYCLE.index(pattern.task)
+            self.task = pattern.task
+            self.sweep_direction = pattern.direction or self.sweep_direction
+            self.sweep_angle_offset_rad = math.radians(pattern.angle_offset_deg)
             self.pattern = pattern
         self.sub_mission_done = False
 
@@ -91,19 +89,16 @@ class Tasking:
         explore = self.task in (Task.EXPLORE_GLOBAL, Task.EXPLORE_LOCAL)
         return SoarState.EXPLORE if explore else SoarState.FOLLOW_COVERAGE
 
-    def assign(self, area: Polygon, task: Task, pattern: str | None) -> None:
-        """The manager's assignment (a pattern such as "sweep+1@90"); the route is dropped
+    def assign(self, area: Polygon, task: Task, pattern: Pattern | None) -> None:
+        """The manager's assignment (a pattern such as sweep+1@90); the route is dropped
         and re-planned at the next decision."""
-        from skysurf.cooperation.manager import parse_pattern
-
         self.area = area
         self.area_mask = self.grid.mask_inside(area)
         self.task = task
         self.pattern = pattern
         if pattern is not None:
-            spec = parse_pattern(pattern)
-            self.sweep_direction = spec.direction
-            self.sweep_angle_offset_rad = math.radians(spec.angle_offset_deg)
+            self.sweep_direction = pattern.direction
+            self.sweep_angle_offset_rad = math.radians(pattern.angle_offset_deg)
         self.route = Route()
         self.sub_mission_done = False
 

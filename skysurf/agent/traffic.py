@@ -1,6 +1,6 @@
 """Other gliders as a glider knows them: broadcast states, and the thermal-stacking rules.
 
-Every glider broadcasts a :class:`TrafficReport` once per decision tick (position, velocity,
+Every glider broadcasts a :class:`Track` once per decision tick (position, velocity,
 turn rate, whether it circles and since when), heard within radio range like every message.
 Two rules keep gliders that share one thermal at least R_safe apart in 3-D (paper
 assumption 4, paper-notes section 3: "stacked vertically rather than circling 30 m apart"):
@@ -18,23 +18,8 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable
 from dataclasses import dataclass
-from typing import NamedTuple
 
-
-class TrafficReport(NamedTuple):
-    """One glider's broadcast state (SI, local frame)."""
-
-    glider_id: int
-    t_s: float
-    x_m: float
-    y_m: float
-    z_m: float
-    heading_rad: float
-    airspeed_mps: float
-    climb_mps: float
-    turn_rate_rad_s: float
-    circling: bool
-    circling_since_s: float  # when it started circling (inf when it is not circling)
+from skysurf.interfaces.traffic import Track
 
 
 @dataclass(frozen=True)
@@ -48,16 +33,16 @@ class StackingRules:
     passing_m: float = 120.0  # nor does it start a circle this close to a passing glider
 
 
-def _near(a_xy: tuple[float, float], r: TrafficReport, dist_m: float) -> bool:
+def _near(a_xy: tuple[float, float], r: Track, dist_m: float) -> bool:
     return math.hypot(r.x_m - a_xy[0], r.y_m - a_xy[1]) < dist_m
 
 
 def crowded(
     own_id: int,
     xyz: tuple[float, float, float],
-    traffic: Iterable[TrafficReport],
+    traffic: Iterable[Track],
     rules: StackingRules,
-) -> TrafficReport | None:
+) -> Track | None:
     """The glider that already circles here within the stacking band, if any."""
     band = rules.r_safe_m + rules.entry_margin_m
     for r in traffic:
@@ -72,9 +57,9 @@ def crowded(
 def crowded_circling(
     own_id: int,
     xyz: tuple[float, float, float],
-    traffic: Iterable[TrafficReport],
+    traffic: Iterable[Track],
     rules: StackingRules,
-) -> TrafficReport | None:
+) -> Track | None:
     """The glider circling within ``same_thermal_m`` of ``xyz`` in the stacking band, if any
     (a mapped lift it circles in is taken for a glider at that height)."""
     return crowded(own_id, xyz, [r for r in traffic if r.circling], rules)
@@ -84,9 +69,9 @@ def must_yield(
     own_id: int,
     xyz: tuple[float, float, float],
     since_s: float,
-    traffic: Iterable[TrafficReport],
+    traffic: Iterable[Track],
     rules: StackingRules,
-) -> TrafficReport | None:
+) -> Track | None:
     """The glider this one (circling since ``since_s``) must give the thermal to, if any."""
     band = rules.r_safe_m + rules.yield_margin_m
     for r in traffic:

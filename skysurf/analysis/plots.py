@@ -35,7 +35,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as PolygonPatch
 
-from skysurf.agent.states import SoarState
+from skysurf.interfaces.states import SoarState
 from skysurf.runfolder import RunFolder
 from skysurf.units import G_MPS2
 

@@ -5,14 +5,8 @@ issues :class:`Assignment` s (an area, a sub-mission and a *pattern*). Everythin
 deterministic: gliders are always processed in increasing id order and ties go to the lowest
 id. No simulation, no ``skysurf.world``.
 
-Patterns (strings, decoded by :func:`parse_pattern`):
-
-- ``"sweep+1"``, ``"sweep-1"``: a lawnmower (Alg. 2 sweep) with xi_D = +1 / -1;
-  ``"sweep+1@90"`` etc.: the same with the sweep lines rotated by 90 (then 45, 135) degrees
-  from the Alg. 2 sweep edge, so four directions x two turn senses = 8 sweep patterns.
-- ``"expand_sweep+1"``, ``"expand_sweep-1"``: concentric expanding polygons, xi_D = +1 / -1.
-- ``"explore_global"``, ``"explore_local"``, then ``"explore_global#2"``, ...: the k-th
-  explorer of a sub-area (its roulette wheel should avoid the others' destinations).
+Patterns are typed (:class:`~skysurf.cooperation.patterns.Pattern`; their text form is described
+there).
 
 Level-1 rules (:func:`assign_level1`, also used after a loss and by level 3):
 
@@ -34,7 +28,6 @@ from __future__ import annotations
 
 import dataclasses
 import math
-import re
 from collections.abc import Collection, Iterable, Mapping, Sequence
 from dataclasses import dataclass
 
@@ -42,25 +35,21 @@ import numpy as np
 from shapely.geometry import Point
 from shapely.geometry.base import BaseGeometry
 
-from skysurf.agent.states import CIRCLING, SoarState, Task
 from skysurf.cooperation.areas import area_of_roi, assign_areas, reassign_after_loss
 from skysurf.cooperation.decision import Criterion, DecisionMatrix, choose, critical
+from skysurf.cooperation.patterns import LEVEL1_CYCLE, Pattern, all_patterns
+from skysurf.interfaces.states import CIRCLING, SoarState, Task
 
 __all__ = [
-    "LEVEL1_CYCLE",
-    "LEVEL1_REPERTOIRE",
     "SURVEILLANCE",
     "Assignment",
     "GliderStatus",
-    "PatternSpec",
     "area_groups",
     "assign_level1",
     "elect_leader",
     "level1_from_roi",
     "on_glider_lost",
     "on_glider_lost_with_areas",
-    "parse_pattern",
-    "patterns_of",
     "reassign_level3",
     "restore",
     "takeover",
@@ -107,105 +96,10 @@ class Assignment:
     glider_id: int
     area_index: int
     task: Task
-    pattern: str | None
+    pattern: Pattern | None
     temporary: bool = False
     covers_for: int | None = None
     resume: Assignment | None = dataclasses.field(default=None, compare=False, repr=False)
-
-
-# --------------------------------------------------------------------------------------------
-# patterns
-# --------------------------------------------------------------------------------------------
-
-_SWEEP_ANGLES = (0, 90, 45, 135)
-
-
-def _fmt(task: Task, direction: int, angle: int) -> str:
-    s = f"{task.value}{'+1' if direction > 0 else '-1'}"
-    return s if angle == 0 else f"{s}@{angle}"
-
-
-def patterns_of(task: Task, k: int) -> str | None:
-    """The ``k``-th (0-based) pattern of a mode, or None when the mode has no more (sweep has
-    8, expand_sweep 2, the exploration modes any number)."""
-    if task is Task.SWEEP:
-        if k >= 2 * len(_SWEEP_ANGLES):
-            return None
-        return _fmt(task, 1 if k % 2 == 0 else -1, _SWEEP_ANGLES[k // 2])
-    if task is Task.EXPAND_SWEEP:
-        return None if k >= 2 else _fmt(task, 1 if k == 0 else -1, 0)
-    return task.value if k == 0 else f"{task.value}#{k + 1}"
-
-
-def _all_patterns(task: Task, limit: int = 64) -> Iterable[str]:
-    for k in range(limit):
-        p = patterns_of(task, k)
-        if p is None:
-            return
-        yield p
-
-
-LEVEL1_REPERTOIRE: tuple[str, ...] = (
-    "sweep+1",
-    "expand_sweep+1",
-    "sweep-1",
-    "expand_sweep-1",
-    "sweep+1@90",
-    "sweep-1@90",
-    "sweep+1@45",
-    "sweep-1@45",
-    "sweep+1@135",
-    "sweep-1@135",
-)
-"""Every level-1 pattern, in the fixed order that an unmanaged glider's draw indexes (so that a
-seed keeps its draws whatever order the manager takes them in)."""
-
-LEVEL1_CYCLE: tuple[str, ...] = (
-    # distinct lanes first: sweep+1 and sweep-1 of one area are the same lanes flown from
-    # neighbouring starts (two proposed-rho0 gliders 29 % of the time within 400 m of each
-    # other, targets seen 1.63 times each with 6 gliders), so the lane angles vary before the
-    # turn does
-    "sweep+1",
-    "expand_sweep+1",
-    "sweep+1@90",
-    "expand_sweep-1",
-    "sweep+1@45",
-    "sweep+1@135",
-    "sweep-1",
-    "sweep-1@90",
-    "sweep-1@45",
-    "sweep-1@135",
-)
-
-
-@dataclass(frozen=True)
-class PatternSpec:
-    """A decoded pattern: the mode, xi_D (+1 counter-clockwise / -1 clockwise; 0 for
-    exploration), the sweep-line rotation from the Alg. 2 sweep edge, the explorer index."""
-
-    task: Task
-    direction: int
-    angle_offset_deg: float
-    index: int
-
-
-_PATTERN = re.compile(
-    r"^(sweep|expand_sweep)([+-]1)(?:@(\d+))?$|^(explore_global|explore_local)(?:#(\d+))?$"
-)
-
-
-def parse_pattern(pattern: str) -> PatternSpec:
-    """Decode a pattern string (see the module docstring)."""
-    m = _PATTERN.match(pattern)
-    if m is None:
-        raise ValueError(f"not a pattern: {pattern!r}")
-    if m.group(1):
-        return PatternSpec(Task(m.group(1)), int(m.group(2)), float(m.group(3) or 0), 1)
-    return PatternSpec(Task(m.group(4)), 0, 0.0, int(m.group(5) or 1))
-
-
-def _task_of(pattern: str) -> Task:
-    return parse_pattern(pattern).task
 
 
 # --------------------------------------------------------------------------------------------
@@ -239,22 +133,22 @@ def _assign_patterns(
     order: Sequence[int],
     area_of: Mapping[int, int],
     groups: Sequence[int],
-    wanted: Mapping[int, str | Task | None],
-) -> dict[int, str]:
+    wanted: Mapping[int, Pattern | Task | None],
+) -> dict[int, Pattern]:
     """Patterns for the gliders ``order`` (processed in that order) keeping the level-1 rules.
 
     ``wanted[g]``: a pattern to keep if still free in g's area, a mode to take the first free
     pattern of, or None for the next free pattern of :data:`LEVEL1_CYCLE` (then exploration).
     A mode whose patterns are all taken falls back to the cycle.
     """
-    used: dict[int, set[str]] = {}
-    out: dict[int, str] = {}
+    used: dict[int, set[Pattern]] = {}
+    out: dict[int, Pattern] = {}
     pending = []
     # first pass: kept patterns (so that a glider keeping its pattern is not displaced)
     for g in order:
         w = wanted.get(g)
         taken = used.setdefault(groups[area_of[g]], set())
-        if isinstance(w, str) and w not in taken:
+        if isinstance(w, Pattern) and w not in taken:
             out[g] = w
             taken.add(w)
         else:
@@ -262,17 +156,17 @@ def _assign_patterns(
     for g in pending:
         w = wanted.get(g)
         taken = used[groups[area_of[g]]]
-        mode = _task_of(w) if isinstance(w, str) else w
+        mode = w.task if isinstance(w, Pattern) else w
         pick = None
         if mode is not None:
-            pick = next((p for p in _all_patterns(mode) if p not in taken), None)
+            pick = next((p for p in all_patterns(mode) if p not in taken), None)
         if pick is None:
             pick = next((p for p in LEVEL1_CYCLE if p not in taken), None)
         if pick is None:
-            pick = next(p for p in _all_patterns(Task.EXPLORE_GLOBAL) if p not in taken)
+            pick = next(p for p in all_patterns(Task.EXPLORE_GLOBAL) if p not in taken)
         out[g] = pick
         taken.add(pick)
-    if out and not any(_task_of(p) in SURVEILLANCE for p in out.values()):
+    if out and not any(p.task in SURVEILLANCE for p in out.values()):
         g = min(out)
         taken = used[groups[area_of[g]]]
         taken.discard(out[g])
@@ -282,9 +176,9 @@ def _assign_patterns(
 
 
 def _assignments(
-    order: Sequence[int], area_of: Mapping[int, int], patterns: Mapping[int, str]
+    order: Sequence[int], area_of: Mapping[int, int], patterns: Mapping[int, Pattern]
 ) -> dict[int, Assignment]:
-    return {g: Assignment(g, area_of[g], _task_of(patterns[g]), patterns[g]) for g in sorted(order)}
+    return {g: Assignment(g, area_of[g], patterns[g].task, patterns[g]) for g in sorted(order)}
 
 
 def _is_critical(s: GliderStatus, z_m: float, reserve_frac: float, margin: float, conflicts):
@@ -584,7 +478,7 @@ def reassign_level3(
         if kind == "continue":
             continue
         if kind == "switch":
-            wanted: dict[int, str | Task | None] = {g: other}
+            wanted: dict[int, Pattern | Task | None] = {g: other}
             if other is Task.SWEEP:  # the surveillance mode with a free pattern in the area
                 wanted = {g: None}
             out = _repick(out, {g: cur.area_index}, wanted, groups)
@@ -604,7 +498,7 @@ def reassign_level3(
 def _repick(
     asg: Mapping[int, Assignment],
     new_area: Mapping[int, int],
-    wanted_new: Mapping[int, str | Task | None],
+    wanted_new: Mapping[int, Pattern | Task | None],
     groups: Sequence[int],
 ) -> dict[int, Assignment]:
     """``asg`` with the gliders of ``new_area`` moved and given ``wanted_new``; every other
@@ -613,14 +507,14 @@ def _repick(
     area_of = {g: new_area.get(g, a.area_index) for g, a in base.items()}
     stay = [g for g in sorted(base) if g not in new_area]
     moved = [g for g in sorted(base) if g in new_area]
-    wanted: dict[int, str | Task | None] = {g: base[g].pattern or base[g].task for g in stay}
+    wanted: dict[int, Pattern | Task | None] = {g: base[g].pattern or base[g].task for g in stay}
     wanted.update({g: wanted_new.get(g) for g in moved})
     pats = _assign_patterns(stay + moved, area_of, groups, wanted)
     out = dict(asg)
     for g in base:
         a = base[g]
         if area_of[g] != a.area_index or pats[g] != a.pattern:
-            out[g] = Assignment(g, area_of[g], _task_of(pats[g]), pats[g])
+            out[g] = Assignment(g, area_of[g], pats[g].task, pats[g])
     return out
 
 
@@ -653,7 +547,7 @@ def on_glider_lost_with_areas(
     )
     area_of = {s.id: k for k, s in enumerate(remaining)}
     order = [s.id for s in remaining]
-    wanted: dict[int, str | Task | None] = {}
+    wanted: dict[int, Pattern | Task | None] = {}
     for s in remaining:
         a = assignments.get(s.id)
         if a is not None and a.temporary and a.resume is not None:

@@ -136,7 +136,7 @@ class RouteRequest:
     swath_m: float  # the camera's swath at Z_min: the lane spacing of a sweep
     sweep_direction: int
     angle_offset_rad: float
-    traffic: tuple = ()  # the others' last broadcast states (TrafficReport)
+    traffic: tuple = ()  # the others' last broadcast states (interfaces.traffic.Track)
 
 
 @runtime_checkable

@@ -22,17 +22,7 @@ import numpy as np
 from numpy.typing import NDArray
 from shapely import contains_xy
 
-
-class Track(NamedTuple):
-    """A glider's state for prediction (SI; heading true, clockwise; turn rate + = right)."""
-
-    x_m: float
-    y_m: float
-    z_m: float
-    heading_rad: float
-    airspeed_mps: float
-    climb_mps: float
-    turn_rate_rad_s: float = 0.0
+from skysurf.interfaces.traffic import Track
 
 
 @dataclass(frozen=True)

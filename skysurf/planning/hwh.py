@@ -44,13 +44,13 @@ import numpy as np
 import shapely
 from numpy.typing import ArrayLike, NDArray
 
+from skysurf.interfaces.traffic import Track
 from skysurf.units import G_MPS2
 
 __all__ = [
     "Hop",
     "HwHConfig",
     "HwHPlanner",
-    "Occupant",
     "TimedPath",
     "ZoneMap",
     "predict",
@@ -164,18 +164,6 @@ class HwHConfig:
         return min(self.horizon_s, self.horizon_m / v_mps)
 
 
-class Occupant(NamedTuple):
-    """A glider's broadcast state (or the own state): position, heading, speeds and rates."""
-
-    x_m: float
-    y_m: float
-    z_m: float
-    heading_rad: float  # true heading, 0 = north, clockwise
-    airspeed_mps: float
-    climb_mps: float = 0.0
-    turn_rate_rad_s: float = 0.0  # positive = turning right
-
-
 class Hop(NamedTuple):
     """HwH's answer for the next hop."""
 
@@ -186,7 +174,7 @@ class Hop(NamedTuple):
     reason: str  # free, route, evade, unresolved, escape, arrived
 
 
-def predict(occ: Occupant, times_s: ArrayLike) -> NDArray[np.float64]:
+def predict(occ: Track, times_s: ArrayLike) -> NDArray[np.float64]:
     """Positions (n, 3) at ``times_s`` after now with constant turn rate and climb rate."""
     t = np.asarray(times_s, dtype=float)
     v, w, psi = occ.airspeed_mps, occ.turn_rate_rad_s, occ.heading_rad
@@ -440,9 +428,9 @@ class HwHPlanner:
 
     def next_hop(
         self,
-        own: Occupant,
+        own: Track,
         destination_xyz: ArrayLike,
-        others: Sequence[Occupant],
+        others: Sequence[Track],
         recorded: Sequence[np.ndarray] = (),
     ) -> Hop:
         """One step of Alg. 3 from ``own`` towards ``destination_xyz``."""
@@ -483,7 +471,7 @@ class HwHPlanner:
         n_steps = max(n_hop, math.ceil(cfg.look_ahead_s(cfg.v_cruise_mps) / cfg.step_s))
         return np.arange(n_steps + 1) * cfg.step_s
 
-    def may_conflict(self, own: Occupant, others: Sequence[Occupant]) -> bool:
+    def may_conflict(self, own: Track, others: Sequence[Track]) -> bool:
         """Whether any of ``others``, predicted over the horizon, comes within reach of some
         own trajectory: next_hop's own gate. When it says no and no zone is in sight,
         next_hop flies the straight leg ("free"), so a caller may skip the call."""

@@ -23,7 +23,7 @@ from skysurf.agent.rules import Thresholds
 from skysurf.agent.states import SOARING, SoarState
 from skysurf.agent.traffic import StackingRules
 from skysurf.autopilot.autopilot import Autopilot
-from skysurf.cooperation.manager import LEVEL1_REPERTOIRE
+from skysurf.cooperation.patterns import LEVEL1_REPERTOIRE, Pattern
 from skysurf.cooperation.strategies import STRATEGIES, Coverage, LiftSource, MessageKind
 from skysurf.errors import FDMDivergedError
 from skysurf.fdm.glider import Glider, InitialState
@@ -86,7 +86,7 @@ class GliderRun:
         return self.sensor.sense(self.glider.state())
 
 
-def independent_pattern(seed: int, glider_name: str) -> str:
+def independent_pattern(seed: int, glider_name: str) -> Pattern:
     """The first coverage pattern an unmanaged glider draws, alone, from its own stream
     ("pattern/<name>") out of the manager's level-1 repertoire: its draw does not depend on the
     fleet size or on any other glider's."""
@@ -288,7 +288,7 @@ class Mission:
             )
         return GliderRun(i, g, ap, pilot, tuner=tuner)
 
-    def _first_pattern(self, name: str) -> str | None:
+    def _first_pattern(self, name: str) -> Pattern | None:
         """An unmanaged glider's first coverage pattern, drawn from its own stream out of the
         manager's level-1 repertoire (None: the manager assigns, or the scenario asks for the
         edge-sweep stress set-up)."""

@@ -13,6 +13,7 @@ from skysurf.agent.pilot import Pilot, PilotConfig
 from skysurf.cooperation.strategies import MISSION_KINDS, STRATEGIES
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.interfaces.state import SensedState
+from skysurf.interfaces.traffic import Track
 from skysurf.sensors.camera import CameraObservation
 
 SHARES_MISSION = replace(STRATEGIES["non-cooperative"], shares=MISSION_KINDS)
@@ -95,13 +96,11 @@ def test_the_local_decision_weighs_mapped_lifts_with_the_xi_metrics():
 
 
 def test_a_mapped_lift_another_glider_circles_in_at_this_height_is_taken():
-    from skysurf.agent.traffic import TrafficReport
-
     p = Pilot(1, PilotConfig(), POLAR, box(0, 0, 3000, 3000), np.random.default_rng(0))
     t = 500.0
     fid = p.lift_map.add(900.0, 500.0, 2.0, 60.0, t - 100.0, last_entered_s=t - 300.0)
     assert p._mapped_lift(_low(t))[0] is not None and p._target_feature == fid
-    circling = TrafficReport(2, t, 910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, True, t - 60.0)
+    circling = Track(910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, 2, t, True, t - 60.0)
     p.receive_traffic([circling])
     assert p._mapped_lift(_low(t)) == (None, False)
     p.receive_traffic([circling._replace(z_m=380.0)])  # 80 m above: room to stack below
@@ -175,8 +174,6 @@ def test_the_oracle_leaves_a_thermal_to_a_glider_circling_there_at_its_height():
     """Told of every thermal, the oracle still keeps the stacking rule: a thermal another
     glider circles in within the band of this height is no candidate (it churned between
     going there and being told there was no room, 10 m from the other glider)."""
-    from skysurf.agent.traffic import TrafficReport
-
     p = Pilot(
         1,
         PilotConfig(strategy=STRATEGIES["oracle"]),
@@ -189,7 +186,7 @@ def test_the_oracle_leaves_a_thermal_to_a_glider_circling_there_at_its_height():
     p._mapped_lift(_low(t))
     f = p.lift_map.get(p._target_feature)
     assert (f.x_m, f.y_m) == (900.0, 500.0)  # the strongest
-    circling = TrafficReport(2, t, 910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, True, t - 60.0)
+    circling = Track(910.0, 520.0, 310.0, 0.0, 8.0, 1.0, 0.5, 2, t, True, t - 60.0)
     p.receive_traffic([circling])
     p._mapped_lift(_low(t))
     f = p.lift_map.get(p._target_feature)

@@ -8,13 +8,14 @@ import pytest
 
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import SoarState
-from skysurf.agent.traffic import StackingRules, TrafficReport, crowded, must_yield
+from skysurf.agent.traffic import StackingRules, crowded, must_yield
+from skysurf.interfaces.traffic import Track
 
 RULES = StackingRules(r_safe_m=30.0)
 
 
 def _report(gid, x, y, z, circling=True, since=100.0):
-    return TrafficReport(gid, 200.0, x, y, z, 0.0, 9.0, 1.0, 0.5, circling, since)
+    return Track(x, y, z, 0.0, 9.0, 1.0, 0.5, gid, 200.0, circling, since)
 
 
 @pytest.mark.parametrize(
@@ -95,14 +96,13 @@ def test_the_floor_still_wins_over_clearance():
 
 def test_an_evading_powered_climb_pauses_under_anyone_just_above_and_level_with_a_lower_id():
     from skysurf.agent.separation import motor_pause
-    from skysurf.planning.hwh import Occupant
 
     own = (0.0, 0.0, 300.0)
-    above = Occupant(80.0, 0.0, 320.0, 0.0, 9.0)  # 20 m above, 80 m away
-    below = Occupant(80.0, 0.0, 280.0, 0.0, 9.0)
-    level = Occupant(80.0, 0.0, 301.0, 0.0, 9.0)
-    far_above = Occupant(400.0, 0.0, 320.0, 0.0, 9.0)
-    high_above = Occupant(80.0, 0.0, 360.0, 0.0, 9.0)  # 60 m above: beyond the band
+    above = Track(80.0, 0.0, 320.0, 0.0, 9.0)  # 20 m above, 80 m away
+    below = Track(80.0, 0.0, 280.0, 0.0, 9.0)
+    level = Track(80.0, 0.0, 301.0, 0.0, 9.0)
+    far_above = Track(400.0, 0.0, 320.0, 0.0, 9.0)
+    high_above = Track(80.0, 0.0, 360.0, 0.0, 9.0)  # 60 m above: beyond the band
     assert motor_pause(own, [above], [], 40.0)  # any id: climbing into it
     assert not motor_pause(own, [below], [], 40.0)  # below: climb away from it
     assert not motor_pause(own, [below], [below], 40.0)  # a lower id below, too
@@ -117,10 +117,9 @@ def test_of_two_powered_gliders_in_the_band_exactly_one_pauses(dz_m):
     """Glider 3 at 300 m, glider 4 dz above it, 50 m apart: one and only one pauses (both
     pausing sank both on while they dodged each other, zero-knowledge seed 12)."""
     from skysurf.agent.separation import motor_pause
-    from skysurf.planning.hwh import Occupant
 
-    g3 = Occupant(0.0, 0.0, 300.0, 0.0, 9.0)
-    g4 = Occupant(50.0, 0.0, 300.0 + dz_m, 0.0, 9.0)
+    g3 = Track(0.0, 0.0, 300.0, 0.0, 9.0)
+    g4 = Track(50.0, 0.0, 300.0 + dz_m, 0.0, 9.0)
     p3 = motor_pause(g3[:3], [g4], [], 50.0)
     p4 = motor_pause(g4[:3], [g3], [g3], 50.0)
     assert p3 != p4

@@ -21,13 +21,14 @@ from skysurf.cooperation.manager import (
     elect_leader,
     on_glider_lost,
     on_glider_lost_with_areas,
-    parse_pattern,
     reassign_level3,
     restore,
     takeover,
 )
+from skysurf.cooperation.patterns import Pattern
 
 S = 6000.0
+EXPLORE = Pattern(Task.EXPLORE_GLOBAL)
 ROI = box(0.0, 0.0, S, S)
 # spread start positions (the first n are used)
 STARTS = [(500, 500), (5500, 500), (500, 5500), (5500, 5500), (3000, 3000), (3000, 500)]
@@ -50,7 +51,7 @@ def check_level1(asg, statuses, areas):
     seen = set()
     for a in asg.values():
         assert a.pattern is not None
-        assert parse_pattern(a.pattern).task is a.task
+        assert isinstance(a.pattern, Pattern) and a.pattern.task is a.task
         key = (groups[a.area_index], a.task, a.pattern)
         assert key not in seen, f"shared pattern {key}"
         seen.add(key)
@@ -79,7 +80,7 @@ def test_level1_rules(n, rho):
 def test_level1_rho0_mixes_modes():
     areas = area_of_roi(0, ROI, 2)
     asg = assign_level1(fleet(2), areas, 0)
-    assert {a.pattern for a in asg.values()} == {"sweep+1", "expand_sweep+1"}
+    assert {str(a.pattern) for a in asg.values()} == {"sweep+1", "expand_sweep+1"}
 
 
 def test_level1_preferred_exploration_keeps_one_on_surveillance():
@@ -143,7 +144,9 @@ def test_takeover_prefers_an_explorer_and_never_a_critical_glider():
     areas, statuses, asg = quad()
     asg = {
         **asg,
-        12: dataclasses.replace(asg[12], task=Task.EXPLORE_GLOBAL, pattern="explore_global"),
+        12: dataclasses.replace(
+            asg[12], task=Task.EXPLORE_GLOBAL, pattern=Pattern(Task.EXPLORE_GLOBAL)
+        ),
     }
     statuses = [dataclasses.replace(s, alt_m=800.0, battery_frac=0.8) if s.id == 12 else s
                 for s in statuses]  # fmt: skip
@@ -203,7 +206,9 @@ def test_level3_keeps_someone_on_surveillance():
     asg = assign_level1(statuses, areas, 1)
     asg = {
         **asg,
-        11: dataclasses.replace(asg[11], task=Task.EXPLORE_GLOBAL, pattern="explore_global"),
+        11: dataclasses.replace(
+            asg[11], task=Task.EXPLORE_GLOBAL, pattern=Pattern(Task.EXPLORE_GLOBAL)
+        ),
     }
     done = [dataclasses.replace(statuses[0], sub_mission_done=True)]
     new = reassign_level3(done + statuses[1:], asg, areas)
@@ -252,7 +257,7 @@ def test_loss_of_the_only_surveillance_glider():
     statuses = fleet(3)
     areas = area_of_roi(1, ROI, 3)
     asg = assign_level1(statuses, areas, 1)
-    asg = {g: dataclasses.replace(a, task=Task.EXPLORE_GLOBAL, pattern="explore_global")
+    asg = {g: dataclasses.replace(a, task=Task.EXPLORE_GLOBAL, pattern=EXPLORE)
            if g != 10 else a for g, a in asg.items()}  # fmt: skip
     new = on_glider_lost(statuses, asg, 10, ROI, 1)
     assert new[11].task in SURVEILLANCE
@@ -289,7 +294,7 @@ def test_one_leader_per_component():
 
 
 def test_assignment_is_frozen():
-    a = Assignment(1, 0, Task.SWEEP, "sweep+1")
+    a = Assignment(1, 0, Task.SWEEP, Pattern.parse("sweep+1"))
     with pytest.raises(dataclasses.FrozenInstanceError):
         a.area_index = 2  # type: ignore[misc]
 
@@ -299,10 +304,12 @@ def test_gliders_sharing_an_area_sweep_distinct_lanes_first():
     RoI_rho = 0 the old order put them on gliders 1 and 3, 29 % of the time within 400 m, and
     the fleet saw each target 1.63 times). The first six patterns of a shared area: no two
     sweeps on one lane angle."""
-    from skysurf.cooperation.manager import LEVEL1_CYCLE, LEVEL1_REPERTOIRE, parse_pattern
+    from skysurf.cooperation.patterns import LEVEL1_CYCLE, LEVEL1_REPERTOIRE
 
-    assert sorted(LEVEL1_CYCLE) == sorted(LEVEL1_REPERTOIRE)
-    first = [parse_pattern(p) for p in LEVEL1_CYCLE[:6]]
+    assert len(LEVEL1_CYCLE) == len(set(LEVEL1_CYCLE)) and set(LEVEL1_CYCLE) == set(
+        LEVEL1_REPERTOIRE
+    )
+    first = LEVEL1_CYCLE[:6]
     angles = [p.angle_offset_deg for p in first if p.task.value == "sweep"]
     assert len(angles) == len(set(angles)) == 4
     expands = [p.direction for p in first if p.task.value == "expand_sweep"]

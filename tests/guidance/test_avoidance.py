@@ -10,12 +10,12 @@ from shapely.geometry import box
 
 from skysurf.guidance.avoidance import (
     AvoidanceConfig,
-    Track,
     min_distances,
     own_tracks,
     predictions,
     resolve,
 )
+from skysurf.interfaces.traffic import Track
 
 CFG = AvoidanceConfig(r_safe_m=30.0, turn_rate_rad_s=0.35, speeds_mps=(7.5, 8.3, 11.0))
 

@@ -11,7 +11,8 @@ import math
 import numpy as np
 import pytest
 
-from skysurf.planning.hwh import HwHConfig, HwHPlanner, Occupant, TimedPath, predict
+from skysurf.interfaces.traffic import Track
+from skysurf.planning.hwh import HwHConfig, HwHPlanner, TimedPath, predict
 from skysurf.world.nofly import NoFlyZones, random_irregular_zones
 
 V = 12.0
@@ -56,14 +57,14 @@ def test_config_rejects_impossible_values(bad):
 
 
 def test_straight_prediction():
-    occ = Occupant(0.0, 0.0, 100.0, math.pi / 2, 10.0, climb_mps=1.0)
+    occ = Track(0.0, 0.0, 100.0, math.pi / 2, 10.0, climb_mps=1.0)
     p = predict(occ, np.array([0.0, 5.0]))
     np.testing.assert_allclose(p, [[0, 0, 100], [50, 0, 105]], atol=1e-9)
 
 
 def test_circling_occupant_is_predicted_on_its_circle():
     w = 0.3  # right turn, rad/s
-    occ = Occupant(100.0, 200.0, 500.0, 0.0, 12.0, climb_mps=0.5, turn_rate_rad_s=w)
+    occ = Track(100.0, 200.0, 500.0, 0.0, 12.0, climb_mps=0.5, turn_rate_rad_s=w)
     radius = 12.0 / w
     centre = np.array([100.0 + radius, 200.0])  # heading north, turning right: centre east
     t = np.linspace(0.0, 60.0, 121)
@@ -89,7 +90,7 @@ def test_visibility_of_destination_and_zones():
 
 def test_free_hop_goes_straight():
     pl = HwHPlanner(cfg(), None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
     hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [])
     assert hop.reason == "free" and not hop.conflict
     assert hop.heading_rad == pytest.approx(0.0, abs=1e-9)
@@ -99,7 +100,7 @@ def test_free_hop_goes_straight():
 def test_hop_heading_is_turn_rate_limited():
     c = cfg()
     pl = HwHPlanner(c, None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
     hop = pl.next_hop(own, (0.0, -2000.0, 300.0), [])  # behind: a full turn is needed
     assert abs(hop.heading_rad) == pytest.approx(c.turn_rate_max_rad_s * c.hop_s, rel=1e-9)
 
@@ -107,7 +108,7 @@ def test_hop_heading_is_turn_rate_limited():
 def test_route_around_a_zone_takes_a_corner():
     zones = NoFlyZones([square(0.0, 300.0, 100.0)])
     pl = HwHPlanner(cfg(), zones)
-    hop = pl.next_hop(Occupant(0.0, 0.0, 300.0, 0.0, V), (0.0, 800.0, 300.0), [])
+    hop = pl.next_hop(Track(0.0, 0.0, 300.0, 0.0, V), (0.0, 800.0, 300.0), [])
     assert hop.reason == "route" and not hop.conflict
     tx, ty, _ = hop.target_xyz
     assert abs(tx) > 100.0  # a corner of the inflated zone, beside it
@@ -122,8 +123,8 @@ def test_head_on_conflict_is_detected_and_evaded():
     turn-rate limit), and replanning every hop keeps R_safe from it all the way past."""
     c = cfg()
     pl = HwHPlanner(c, None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
-    other = Occupant(0.0, 400.0, 300.0, math.pi, V)  # coming straight at us
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
+    other = Track(0.0, 400.0, 300.0, math.pi, V)  # coming straight at us
     hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [other])
     assert hop.conflict and hop.reason == "evade"
     assert 0.1 < abs(hop.heading_rad) <= c.turn_rate_max_rad_s * c.hop_s + 1e-9
@@ -144,9 +145,9 @@ def test_head_on_conflict_is_detected_and_evaded():
 
 def test_no_conflict_when_separated_in_altitude_or_far():
     pl = HwHPlanner(cfg(), None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
-    above = Occupant(0.0, 400.0, 400.0, math.pi, V)  # 100 m above: 3-D distance > R_safe
-    far = Occupant(3000.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
+    above = Track(0.0, 400.0, 400.0, math.pi, V)  # 100 m above: 3-D distance > R_safe
+    far = Track(3000.0, 0.0, 300.0, 0.0, V)
     for other in (above, far):
         hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [other])
         assert not hop.conflict and hop.reason == "free"
@@ -156,11 +157,11 @@ def test_the_gate_says_when_next_hop_could_see_a_conflict():
     """may_conflict is next_hop's own reach test: when it is False, next_hop flies the free
     straight leg (the pilot skips the call); head-on within reach it is True."""
     pl = HwHPlanner(cfg(), None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
     dest = (0.0, 2000.0, 300.0)
-    head_on = Occupant(0.0, 400.0, 300.0, math.pi, V)
-    far = Occupant(3000.0, 0.0, 300.0, 0.0, V)
-    leaving = Occupant(0.0, -1200.0, 300.0, math.pi, V)  # behind and flying away
+    head_on = Track(0.0, 400.0, 300.0, math.pi, V)
+    far = Track(3000.0, 0.0, 300.0, 0.0, V)
+    leaving = Track(0.0, -1200.0, 300.0, math.pi, V)  # behind and flying away
     assert not pl.may_conflict(own, [])
     assert pl.may_conflict(own, [head_on]) and pl.may_conflict(own, [far, head_on])
     for others in ([far], [leaving], [far, leaving]):
@@ -170,13 +171,13 @@ def test_the_gate_says_when_next_hop_could_see_a_conflict():
 
 def test_recorded_track_on_the_route_is_a_conflict():
     pl = HwHPlanner(cfg(), None)
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
     track = np.array([[x, 150.0, 300.0] for x in np.linspace(-20.0, 20.0, 5)])
     hop = pl.next_hop(own, (0.0, 2000.0, 300.0), [], recorded=[track])
     assert hop.conflict
 
 
-def predict_occupant(occ: Occupant, dt: float) -> Occupant:
+def predict_occupant(occ: Track, dt: float) -> Track:
     """The occupant dt later on its predicted (straight or circling) track."""
     x, y, z = predict(occ, [dt])[0]
     return occ._replace(
@@ -187,11 +188,11 @@ def predict_occupant(occ: Occupant, dt: float) -> Occupant:
     )
 
 
-def _fly(occ: Occupant, hop, dt: float) -> Occupant:
+def _fly(occ: Track, hop, dt: float) -> Track:
     """Kinematic step: turn to the hop's heading (it is already turn-rate limited), fly dt."""
     psi = hop.heading_rad
     v = hop.airspeed_mps
-    return Occupant(
+    return Track(
         occ.x_m + v * dt * math.sin(psi),
         occ.y_m + v * dt * math.cos(psi),
         occ.z_m,
@@ -205,8 +206,8 @@ def _fly(occ: Occupant, hop, dt: float) -> Occupant:
 def test_head_on_encounter_resolved_with_safe_separation():
     c = cfg()
     pl = HwHPlanner(c, None)
-    a = Occupant(0.0, 0.0, 300.0, 0.0, V)
-    b = Occupant(0.0, 1200.0, 300.0, math.pi, V)
+    a = Track(0.0, 0.0, 300.0, 0.0, V)
+    b = Track(0.0, 1200.0, 300.0, math.pi, V)
     dest_a, dest_b = (0.0, 2400.0, 300.0), (0.0, -1200.0, 300.0)
     closest = math.inf
     conflicts = 0
@@ -273,7 +274,7 @@ def test_a_destination_inside_a_zone_is_replaced_by_the_nearest_clear_point():
     assert pl.clear_destination(300.0, 0.0) == (300.0, 0.0)  # clear: kept
     x, y = pl.clear_destination(0.0, 330.0)  # inside: the nearest clear point, south of it
     assert 30.0 <= zones.distance(x, y) < 32.0 and y < 300.0 - 29.0
-    own = Occupant(0.0, 0.0, 300.0, 0.0, V)
+    own = Track(0.0, 0.0, 300.0, 0.0, V)
     hop = pl.next_hop(own, (0.0, 330.0, 300.0), [])
     assert zones.distance(*hop.target_xyz[:2]) >= 30.0
     assert pl.next_hop(own, (x, y, 300.0), []) == hop
@@ -282,7 +283,7 @@ def test_a_destination_inside_a_zone_is_replaced_by_the_nearest_clear_point():
 def test_inside_a_margin_the_glider_escapes():
     zones = NoFlyZones([square(0.0, 0.0, 50.0)])
     pl = HwHPlanner(cfg(), zones)
-    own = Occupant(0.0, 60.0, 300.0, 0.0, V)  # 10 m north of the zone: inside the margin
+    own = Track(0.0, 60.0, 300.0, 0.0, V)  # 10 m north of the zone: inside the margin
     hop = pl.next_hop(own, (0.0, -1000.0, 300.0), [])
     assert hop.reason == "escape"
     assert abs(hop.heading_rad) < 1e-9  # straight on north, away from the zone

@@ -15,7 +15,7 @@ from skysurf.config.loader import (
     parse_scenario,
     scenario_with,
 )
-from skysurf.cooperation.manager import LEVEL1_CYCLE
+from skysurf.cooperation.patterns import LEVEL1_CYCLE
 from skysurf.fdm.glider import Glider
 from skysurf.sim.mission import Mission, independent_pattern
 
