@@ -53,7 +53,6 @@ STALL_RESOLUTION_MPS = 0.02  # bisection stops when the bracket is this narrow
 STALL_SEARCH_FLOOR_MPS = 3.0
 FINE_STEP_MPS = 0.15  # spacing of the refinement glides around an optimum
 FINE_HALF_WIDTH_MPS = 0.6
-CIRCLING_BANK_RAD = math.radians(30.0)
 FIT_HALF_POINTS = 2  # points each side of the extreme used in the parabola fit
 
 
@@ -399,7 +398,7 @@ def fly_polar(
     alt_m: float = START_ALT_M,
     settle_s: float = SETTLE_S,
     measure_s: float = MEASURE_S,
-    circling_bank_rad: float = CIRCLING_BANK_RAD,
+    circling_bank_rad: float | None = None,
 ) -> Polar:
     """Fly an airframe's glide polar in JSBSim (default: the bundled Phoenix 2400).
 
@@ -407,10 +406,13 @@ def fly_polar(
     2. the stall: bisection on the commanded speed down to STALL_RESOLUTION_MPS;
     3. minimum sink and best L/D: fine glides (FINE_STEP_MPS apart) around the coarse
        optimum, refined by a parabola through the points around it;
-    4. circling sink at `circling_bank_rad`: glides from the straight min-sink speed times
-       sqrt(1/cos(bank)) upward, minimum refined the same way.
+    4. circling sink at `circling_bank_rad` (default: the airframe's circling bank): glides
+       from the straight min-sink speed times sqrt(1/cos(bank)) upward, minimum refined the
+       same way.
     """
     af = _airframe(aircraft)
+    if circling_bank_rad is None:
+        circling_bank_rad = math.radians(af.metadata.guidance.circling_bank_deg)
     speeds = DEFAULT_SPEEDS_MPS if speeds_mps is None else tuple(float(v) for v in speeds_mps)
     if not speeds or min(speeds) <= 0.0:
         raise ValueError("speeds_mps must hold positive airspeeds")

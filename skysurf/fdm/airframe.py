@@ -2,7 +2,8 @@
 
 One folder is one airframe: `<dir>/<name>.xml` (the JSBSim model, named after the folder),
 `<dir>/Engines/` and `<dir>/Systems/`, and `<dir>/airframe.toml`, the few facts skysurf needs
-that JSBSim does not carry (battery capacity, limits, camera angle, climb throttle). Another
+that JSBSim does not carry (battery capacity, limits, camera angle, climb throttle, and how
+guidance flies it: its circling bank and climb airspeed). Another
 airframe is another folder, not other code.
 """
 
@@ -63,14 +64,31 @@ class MotorInfo(_Frozen):
     climb_throttle: float = Field(0.8, gt=0, le=1)
 
 
+class GuidanceInfo(_Frozen):
+    """How guidance flies this airframe: no code default, every airframe states its own."""
+
+    circling_bank_deg: float = Field(gt=0, lt=80)  # thermalling bank; HwH's turn-rate limit
+    climb_airspeed_mps: float = Field(gt=0)  # airspeed commanded in a powered climb
+
+    def conflict(self, limits: LimitsInfo) -> tuple[str, str] | None:
+        """(key, what is wrong) when these values break the airframe's limits."""
+        if self.circling_bank_deg > limits.bank_max_deg:
+            return "guidance.circling_bank_deg", "must not exceed limits.bank_max_deg"
+        if not limits.airspeed_min_mps <= self.climb_airspeed_mps <= limits.airspeed_max_mps:
+            return "guidance.climb_airspeed_mps", "must lie within the limits' airspeeds"
+        return None
+
+
 class AirframeMetadata(_Frozen):
-    """The contents of `airframe.toml`; every section optional, every key checked."""
+    """The contents of `airframe.toml`; every key checked. Every section but [guidance] is
+    optional (code defaults)."""
 
     airframe: AirframeInfo = AirframeInfo()
     battery: BatteryInfo = BatteryInfo()
     limits: LimitsInfo = LimitsInfo()
     camera: CameraInfo = CameraInfo()
     motor: MotorInfo = MotorInfo()
+    guidance: GuidanceInfo
 
 
 def _pydantic_key(err: dict) -> str:
@@ -139,15 +157,18 @@ def check_xml(path: Path) -> None:
 
 
 def load_metadata(path: Path) -> AirframeMetadata:
-    """Read and validate `airframe.toml`; a missing file means code defaults."""
+    """Read and validate `airframe.toml` (it must exist: [guidance] has no code default)."""
     if not path.exists():
-        return AirframeMetadata()
+        raise AirframeError(path, "not found; an airframe folder states its [guidance] here")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
     except tomllib.TOMLDecodeError as exc:
         raise AirframeError(path, f"malformed TOML: {exc}") from None
     try:
-        return AirframeMetadata.model_validate(data)
+        meta = AirframeMetadata.model_validate(data)
     except ValidationError as exc:
         err = exc.errors()[0]
         raise AirframeError(path, err["msg"], key=_pydantic_key(err)) from None
+    if (bad := meta.guidance.conflict(meta.limits)) is not None:
+        raise AirframeError(path, bad[1], key=bad[0])
+    return meta

@@ -253,7 +253,8 @@ class Mission:
             sweep_rule=sc.gliders.sweep_edge,
             q_u_m=so.q_u_m,
             grid_cell_m=so.lift_grid_cell_m,
-            climb_airspeed_mps=g.metadata.limits.airspeed_min_mps + 3.5,
+            climb_airspeed_mps=g.metadata.guidance.climb_airspeed_mps,
+            circle_bank_rad=math.radians(g.metadata.guidance.circling_bank_deg),
             stacking=StackingRules(r_safe_m=so.r_safe_m),
             no_fly=tuple(z.polygon for z in sc.no_fly),
             hwh=self._hwh_config(g) if so.hwh else None,
@@ -302,7 +303,7 @@ class Mission:
         so, lim = self.scenario.soaring, g.metadata.limits
         cruise = self.polar.best_glide_mps
         return HwHConfig.from_bank(
-            bank_max_rad=math.radians(30.0),
+            bank_max_rad=math.radians(g.metadata.guidance.circling_bank_deg),
             v_min_mps=max(lim.airspeed_min_mps, self.polar.min_sink_speed_mps),
             v_max_mps=min(lim.airspeed_max_mps, 1.5 * cruise),
             v_cruise_mps=cruise,

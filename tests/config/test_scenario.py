@@ -25,7 +25,7 @@ from skysurf.config import (
 from skysurf.config.scenario import heading_vector
 from skysurf.cooperation.strategies import campaign_strategies
 from skysurf.errors import InputError
-from skysurf.fdm.airframe import AirframeMetadata, bundled_aircraft_dir
+from skysurf.fdm.airframe import bundled_aircraft_dir, resolve_airframe
 from skysurf.world.thermals import ThermalSpawnConfig
 
 BUNDLED = ["paper", "quick", "one_thermal", "no_thermals"]
@@ -71,7 +71,7 @@ def test_paper_scenario_is_the_code_defaults():
     paper = load_scenario(SCENARIOS / "paper.toml")
     defaults = Scenario(name="paper", description=paper.description)
     # paper.toml also writes out the airframe's battery and camera (the airframe's defaults).
-    meta = AirframeMetadata()
+    meta = resolve_airframe(None).metadata
     assert paper.aircraft.effective_battery_wh(meta) == meta.battery.capacity_wh == 50.0
     assert paper.aircraft.effective_camera_fov_deg(meta) == meta.camera.fov_deg
     assert paper.model_copy(update={"aircraft": defaults.aircraft}) == defaults

@@ -46,6 +46,16 @@ def test_every_estimate_is_labelled():
         ("[battery]\ncapacity_wh = -5\n", "battery.capacity_wh"),
         ("[battery]\ncapacity = 5\n", "battery.capacity"),
         ('[limits]\nbank_max_deg = "steep"\n', "limits.bank_max_deg"),
+        ("[battery]\ncapacity_wh = 40.0\n", "guidance"),
+        ("[guidance]\ncircling_bank_deg = 30.0\n", "guidance.climb_airspeed_mps"),
+        (
+            "[guidance]\ncircling_bank_deg = 50\nclimb_airspeed_mps = 11\n",
+            "guidance.circling_bank_deg",
+        ),
+        (
+            "[guidance]\ncircling_bank_deg = 30\nclimb_airspeed_mps = 5\n",
+            "guidance.climb_airspeed_mps",
+        ),
     ],
 )
 def test_bad_metadata_names_file_and_key(airframe_copy, content, key):
@@ -54,3 +64,16 @@ def test_bad_metadata_names_file_and_key(airframe_copy, content, key):
         resolve_airframe(folder)
     assert err.value.key == key
     assert str(err.value).startswith(str(folder / "airframe.toml"))
+
+
+def test_an_airframe_folder_without_its_toml_is_refused(airframe_copy):
+    folder = airframe_copy(edit=lambda d: (d / "airframe.toml").unlink())
+    with pytest.raises(AirframeError, match=r"airframe\.toml: not found"):
+        resolve_airframe(folder)
+
+
+def test_guidance_numbers_come_from_the_airframe():
+    meta = resolve_airframe(AIRCRAFT).metadata
+    assert (meta.guidance.circling_bank_deg, meta.guidance.climb_airspeed_mps) == (30.0, 11.0)
+    # the value the mission used to write as airspeed_min + 3.5, bit for bit
+    assert meta.guidance.climb_airspeed_mps == meta.limits.airspeed_min_mps + 3.5
