@@ -4,7 +4,8 @@
   counts, lazy ones inside functions and those only for type checking included);
 - only skysurf/fdm imports jsbsim;
 - the leaf modules (errors, units, seeds, geo, registry, interfaces) import no other layer;
-- the scenario schema (skysurf.config) imports neither the brain nor the simulation;
+- the scenario schema (skysurf.config) imports neither the brain (but the strategy registry)
+  nor the simulation;
 - a brain package, imported with all its modules, loads neither jsbsim, the FDM, the
   autopilot, the simulation, the scenario schema nor the world's truth (a fresh interpreter);
 - g and the unit conversions are written only in skysurf/units.py.
@@ -192,12 +193,15 @@ def test_leaf_modules_import_only_leaves(leaf):
 
 
 def test_the_scenario_schema_imports_no_brain_and_no_simulation():
+    """The schema owns its sections; it reads only the registries whose names it validates
+    (strategies, thermal models) and the airframe's metadata."""
     forbidden = {*BRAIN, "sim", "analysis", "experiments", "tuning", "cli"} - {"interfaces"}
+    registries = {"skysurf.cooperation.strategies"}
     bad = [
         f"{p.relative_to(ROOT.parent)}:{line} imports {name}"
         for p in sorted((ROOT / "config").rglob("*.py"))
         for name, line in _imports(p)
-        if _layer(name) in forbidden
+        if _layer(name) in forbidden and name not in registries
     ]
     assert bad == []
 

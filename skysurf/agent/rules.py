@@ -10,26 +10,9 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState
+from skysurf.interfaces.thresholds import Thresholds
 
 Decision = tuple[SoarState, str] | None
-
-
-@dataclass(frozen=True)
-class Thresholds:
-    """Alg. 1's thresholds (SI), from the scenario's [soaring] section."""
-
-    z_min_m: float = 200.0
-    z_m: float = 400.0
-    z_max_m: float = 1000.0
-    delta_map_m: float = 1500.0
-    delta_l_s: float = 120.0
-    w_c_min_mps: float = 0.5
-    reserve_frac: float = 0.2
-    first_turn_timeout_s: float = 60.0
-    weak_window_s: float = 30.0
-    chase_timeout_s: float = 180.0
-    arrive_m: float = 60.0
-    mapped_lift_min_gain_m: float = 150.0
 
 
 @dataclass(frozen=True)

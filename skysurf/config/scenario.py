@@ -37,6 +37,7 @@ from skysurf.faults import FAULT_KINDS
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.interfaces.coverage import SweepRule
 from skysurf.interfaces.rates import Rates
+from skysurf.interfaces.thresholds import Thresholds
 from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.registry import Registry, UnknownNameError
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
@@ -379,17 +380,17 @@ class SoaringConfig(_Section):
     """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset
     (paper-notes sec. 1 for Z_min and Z_max, sec. 3 "Thresholds" and "sensing" for the rest)."""
 
-    z_min_m: Float = 200.0
-    z_m: Float = 400.0
-    z_max_m: Float = 1000.0
-    delta_map_m: Float = Field(1500.0, gt=0.0)
-    delta_l_s: Float = Field(120.0, gt=0.0)
-    # go to a mapped lift above Z only for at least this expected altitude gain (our decision)
-    mapped_lift_min_gain_m: Float = Field(150.0, ge=0.0)
-    w_c_min_mps: Float = Field(0.5, ge=0.0)
+    # Alg. 1's thresholds: their defaults are written once, in interfaces.thresholds
+    z_min_m: Float = Thresholds.z_min_m
+    z_m: Float = Thresholds.z_m
+    z_max_m: Float = Thresholds.z_max_m
+    delta_map_m: Float = Field(Thresholds.delta_map_m, gt=0.0)
+    delta_l_s: Float = Field(Thresholds.delta_l_s, gt=0.0)
+    mapped_lift_min_gain_m: Float = Field(Thresholds.mapped_lift_min_gain_m, ge=0.0)
+    w_c_min_mps: Float = Field(Thresholds.w_c_min_mps, ge=0.0)
     tau_t_s: Float = Field(30.0, gt=0.0)
     delta_t_s: Float = Field(10.0, gt=0.0)
-    reserve_frac: Float = Field(0.2, ge=0.0, lt=1.0)
+    reserve_frac: Float = Field(Thresholds.reserve_frac, ge=0.0, lt=1.0)
     c_max_s: Float = Field(600.0, gt=0.0)
     lift_threshold_mps: Float = Field(0.3, ge=0.0)
     lift_window_s: Float = Field(2.0, gt=0.0)

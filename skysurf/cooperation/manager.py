@@ -39,6 +39,7 @@ from skysurf.cooperation.areas import area_of_roi, assign_areas, reassign_after_
 from skysurf.cooperation.decision import Criterion, DecisionMatrix, choose, critical
 from skysurf.cooperation.patterns import LEVEL1_CYCLE, Pattern, all_patterns
 from skysurf.interfaces.states import CIRCLING, SoarState, Task
+from skysurf.interfaces.thresholds import Thresholds
 
 __all__ = [
     "SURVEILLANCE",
@@ -58,9 +59,9 @@ __all__ = [
 SURVEILLANCE = frozenset({Task.SWEEP, Task.EXPAND_SWEEP})
 EXPLORATION = frozenset({Task.EXPLORE_GLOBAL, Task.EXPLORE_LOCAL})
 
-# defaults from paper-notes.md section 3 (Z, B_d) and decision.critical
-Z_M = 400.0
-RESERVE_FRAC = 0.2
+# defaults: Alg. 1's Z and B_d (interfaces.thresholds) and decision.critical's margin
+Z_M = Thresholds.z_m
+RESERVE_FRAC = Thresholds.reserve_frac
 CRITICAL_MARGIN = 0.05
 # states in which a glider cannot take over another's sub-mission (climbing, powered climb,
 # back to safety, done)

@@ -20,8 +20,9 @@ campaigns, tables and ``--help``). Third parties add one with `register_strategy
 through the entry point group ``skysurf.strategies``; `check_strategy` is the conformance
 check each must pass (at registration, and over every registered strategy in the tests).
 
-This module imports nothing of skysurf but the registry, so that config, the brain and the
-sim may all read it.
+At run time this module imports nothing of skysurf but the registry (its conformance check
+also the interface types and the polar model), so that config, the brain and the sim may all
+read it.
 """
 
 from __future__ import annotations
@@ -36,9 +37,9 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 from skysurf.registry import Registry
 
 if TYPE_CHECKING:  # types only: the brain's, read by duck typing at run time
-    from skysurf.agent.rules import Thresholds
-    from skysurf.agent.states import SoarState, Task
     from skysurf.guidance.polar_model import PolarModel
+    from skysurf.interfaces.states import SoarState, Task
+    from skysurf.interfaces.thresholds import Thresholds
 
 __all__ = [
     "STRATEGIES",
@@ -297,8 +298,8 @@ def _check_flags(s: Any, name: str) -> None:
 
 
 def _check_hooks(s: Any, name: str) -> None:
-    from skysurf.agent.rules import Thresholds
-    from skysurf.agent.states import NAVIGATION, Task
+    from skysurf.interfaces.states import NAVIGATION, Task
+    from skysurf.interfaces.thresholds import Thresholds
 
     th = Thresholds()
     polar = _probe_polar()
