@@ -193,15 +193,26 @@ def test_leaf_modules_import_only_leaves(leaf):
 
 
 def test_the_scenario_schema_imports_no_brain_and_no_simulation():
-    """The schema owns its sections; it reads only the registries whose names it validates
-    (strategies, thermal models) and the airframe's metadata."""
+    """The schema reads only the registries whose names it validates (strategies, tuning
+    methods; thermal models, inner loops and fault kinds live outside the brain), the airframe's
+    metadata and the path benchmark's section."""
     forbidden = {*BRAIN, "sim", "analysis", "experiments", "tuning", "cli"} - {"interfaces"}
-    registries = {"skysurf.cooperation.strategies"}
+    registries = {"skysurf.cooperation.strategies", "skysurf.tuning.methods"}
     bad = [
         f"{p.relative_to(ROOT.parent)}:{line} imports {name}"
         for p in sorted((ROOT / "config").rglob("*.py"))
         for name, line in _imports(p)
         if _layer(name) in forbidden and name not in registries
+    ]
+    assert bad == []
+
+
+def test_the_path_benchmark_imports_neither_the_schema_nor_the_world():
+    bad = [
+        f"{p.relative_to(ROOT.parent)}:{line} imports {name}"
+        for p in sorted((ROOT / "bench").rglob("*.py"))
+        for name, line in _imports(p)
+        if _layer(name) in {"config", "world", "sim", "fdm"}
     ]
     assert bad == []
 

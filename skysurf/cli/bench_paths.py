@@ -1,7 +1,7 @@
 """`skysurf bench-paths SCENARIO [--instances N] [--seed K] [--out DIR]`: the path benchmark.
 
 The scenario is a regular skysurf scenario with a `[bench_paths]` section
-(:class:`skysurf.planning.bench.config.BenchPathsConfig`). Until the main scenario schema knows
+(:class:`skysurf.bench.config.BenchPathsConfig`). Until the main scenario schema knows
 that section, it is taken out of the TOML here and validated on its own; the rest must be a
 valid scenario. Outputs in DIR (default ``runs/bench_paths_s<seed>``): ``results.csv`` (one row
 per planner, instance and glider), ``table.csv`` and ``table.md`` (the summary, like the
@@ -57,8 +57,8 @@ def _pydantic_key_message(exc: ValidationError) -> tuple[str, str]:
 
 def load_bench_config(path: str | Path, **overrides: Any):
     """The `[bench_paths]` section of a scenario file, validated (InputError on any problem)."""
+    from skysurf.bench.config import BenchPathsConfig
     from skysurf.config.loader import parse_scenario
-    from skysurf.planning.bench.config import BenchPathsConfig
 
     p = Path(path)
     if not p.is_file():
@@ -90,12 +90,12 @@ def load_bench_config(path: str | Path, **overrides: Any):
 
 def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any]:
     """Run the benchmark and write its outputs into ``out``; returns the summary dict."""
-    from skysurf.planning.bench.figure import plot_paths
-    from skysurf.planning.bench.instances import make_instance
-    from skysurf.planning.bench.metrics import summarise
-    from skysurf.planning.bench.planners import anytime_planners
-    from skysurf.planning.bench.runner import run_instance
-    from skysurf.planning.bench.table import atomic_write, markdown_table, write_csv
+    from skysurf.bench.figure import plot_paths
+    from skysurf.bench.instances import make_instance
+    from skysurf.bench.metrics import summarise
+    from skysurf.bench.planners import anytime_planners
+    from skysurf.bench.runner import run_instance
+    from skysurf.bench.table import atomic_write, markdown_table, write_csv
     from skysurf.world.nofly import random_irregular_zones
 
     out.mkdir(parents=True, exist_ok=True)

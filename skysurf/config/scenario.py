@@ -32,13 +32,13 @@ from shapely.geometry import LineString, Point, Polygon
 from shapely.validation import explain_validity
 
 from skysurf.autopilot.inner_loops import INNER_LOOPS
+from skysurf.bench.config import BenchPathsConfig
 from skysurf.cooperation.strategies import STRATEGIES
 from skysurf.faults import FAULT_KINDS
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.interfaces.coverage import SweepRule
 from skysurf.interfaces.rates import Rates
 from skysurf.interfaces.thresholds import Thresholds
-from skysurf.planning.bench.config import BenchPathsConfig
 from skysurf.registry import Registry, UnknownNameError
 from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
 

@@ -2,8 +2,8 @@
 
 Prioritised planning for every planner: glider 1 is planned first, glider 2 avoids glider 1's
 timed path, glider 3 avoids both (all paths flown from t = 0 at the benchmark airspeed). Each
-glider is one :class:`~skysurf.planning.bench.problem.PlanProblem` handed to the planner's
-``plan(problem, budget_s, seed)`` (:mod:`skysurf.planning.bench.planners`).
+glider is one :class:`~skysurf.bench.problem.PlanProblem` handed to the planner's
+``plan(problem, budget_s, seed)`` (:mod:`skysurf.bench.planners`).
 - A planner with ``native_separation`` (HwH, the pymoo heuristics) avoids the earlier paths
   itself: one plan per glider.
 - Any other (the OMPL planners) plans in the plane; a plan whose timed path comes within
@@ -25,18 +25,18 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.hwh_bench import hwh_config
-from skysurf.planning.bench.instances import Instance
-from skysurf.planning.bench.metrics import (
+from skysurf.bench.config import BenchPathsConfig
+from skysurf.bench.hwh_bench import hwh_config
+from skysurf.bench.instances import Instance
+from skysurf.bench.metrics import (
     GliderResult,
     cut_at_region,
     polyline_length,
     violation_lengths,
 )
-from skysurf.planning.bench.ompl_planners import in_fresh_process
-from skysurf.planning.bench.planners import PLANNERS, BenchPlanner
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.ompl_planners import in_fresh_process
+from skysurf.bench.planners import PLANNERS, BenchPlanner
+from skysurf.bench.problem import PlanOutcome, PlanProblem
 from skysurf.planning.hwh import TimedPath
 from skysurf.seeds import stream
 

@@ -4,7 +4,7 @@ A :class:`PlanProblem` is one glider of one instance, in priority order: its sta
 destination region, the zones and their margin, the timed paths of the gliders planned before
 it, and the flight constraints every planner shares (altitude, airspeed, R_safe, bank). A
 planner answers ``plan(problem, budget_s, seed) -> PlanOutcome``
-(:mod:`skysurf.planning.bench.planners`).
+(:mod:`skysurf.bench.planners`).
 """
 
 from __future__ import annotations

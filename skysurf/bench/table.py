@@ -10,8 +10,8 @@ import os
 from collections.abc import Sequence
 from pathlib import Path
 
-from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.metrics import GliderResult, PlannerSummary
+from skysurf.bench.config import BenchPathsConfig
+from skysurf.bench.metrics import GliderResult, PlannerSummary
 
 __all__ = ["PAPER_TAB_PATH", "atomic_write", "markdown_table", "write_csv"]
 

@@ -21,9 +21,9 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from skysurf.planning.bench.config import HeuristicsConfig
-from skysurf.planning.bench.metrics import cut_at_region, violation_lengths
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.config import HeuristicsConfig
+from skysurf.bench.metrics import cut_at_region, violation_lengths
+from skysurf.bench.problem import PlanOutcome, PlanProblem
 from skysurf.planning.hwh import TimedPath
 
 __all__ = ["HEURISTICS", "HEURISTIC_PLANNERS", "HeuristicOutcome", "HeuristicPlanner"]

@@ -16,8 +16,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.config import BenchPathsConfig
+from skysurf.bench.problem import PlanOutcome, PlanProblem
 from skysurf.planning.hwh import HwHConfig, HwHPlanner
 
 __all__ = ["HWH_PLANNERS", "HwHBenchPlanner", "hwh_config"]

@@ -8,7 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
-from skysurf.planning.bench.instances import Instance
+from skysurf.bench.instances import Instance
 
 __all__ = ["FIGURE_PLANNERS", "plot_paths"]
 

@@ -12,17 +12,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from skysurf.errors import InputError
-from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.instances import make_instance
-from skysurf.planning.bench.metrics import (
+from skysurf.bench.config import BenchPathsConfig
+from skysurf.bench.instances import make_instance
+from skysurf.bench.metrics import (
     GliderResult,
     cut_at_region,
     summarise,
     violation_lengths,
 )
-from skysurf.planning.bench.ompl_planners import slice_schedule
-from skysurf.planning.bench.runner import run_instance, timed_conflict_obstacles
+from skysurf.bench.ompl_planners import slice_schedule
+from skysurf.bench.runner import run_instance, timed_conflict_obstacles
+from skysurf.errors import InputError
 from skysurf.planning.hwh import TimedPath
 from skysurf.world.nofly import NoFlyZones, random_irregular_zones
 

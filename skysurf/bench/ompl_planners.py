@@ -28,9 +28,9 @@ import numpy as np
 import shapely
 from numpy.typing import NDArray
 
-from skysurf.planning.bench.metrics import cut_at_region
-from skysurf.planning.bench.ompl_tree import tree_planner
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.metrics import cut_at_region
+from skysurf.bench.ompl_tree import tree_planner
+from skysurf.bench.problem import PlanOutcome, PlanProblem
 
 __all__ = [
     "ANYTIME",

@@ -16,7 +16,7 @@ from typing import Any
 import numpy as np
 import shapely
 
-from skysurf.planning.bench.config import BenchPathsConfig
+from skysurf.bench.config import BenchPathsConfig
 from skysurf.seeds import stream
 
 __all__ = ["Instance", "ZoneMaker", "make_instance", "make_instances"]

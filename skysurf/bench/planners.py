@@ -1,7 +1,7 @@
 """The benchmark-planner extension point: one protocol, one registry, one conformance check.
 
 Every planner of the path benchmark answers ``plan(problem, budget_s, seed)`` for one glider
-(:class:`~skysurf.planning.bench.problem.PlanProblem`). The runner plans the gliders in
+(:class:`~skysurf.bench.problem.PlanProblem`). The runner plans the gliders in
 priority order and asks three things of each planner: whether it keeps its separation from
 the earlier gliders itself (``native_separation``; otherwise the runner repairs timed
 conflicts by replanning around them), whether it must plan each glider in a fresh process
@@ -23,11 +23,11 @@ from typing import TYPE_CHECKING, Protocol, runtime_checkable
 import numpy as np
 import shapely
 
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.problem import PlanOutcome, PlanProblem
 from skysurf.registry import Registry
 
 if TYPE_CHECKING:
-    from skysurf.planning.bench.config import BenchPathsConfig
+    from skysurf.bench.config import BenchPathsConfig
 
 __all__ = [
     "PLANNERS",
@@ -83,8 +83,8 @@ def check_planner_plans(
     planning package may not import the world). ``cfg`` supplies the planner's settings
     (default: the ``[bench_paths]`` defaults).
     """
-    from skysurf.planning.bench.config import BenchPathsConfig
-    from skysurf.planning.bench.ompl_planners import in_fresh_process
+    from skysurf.bench.config import BenchPathsConfig
+    from skysurf.bench.ompl_planners import in_fresh_process
 
     # a zone beside the straight line: any planner that honours zones passes it
     square = [(300.0, 900.0), (500.0, 900.0), (500.0, 1100.0), (300.0, 1100.0)]
@@ -149,9 +149,9 @@ def anytime_planners() -> frozenset[str]:
 
 
 def _register_builtins() -> None:
-    from skysurf.planning.bench.heuristics import HEURISTIC_PLANNERS
-    from skysurf.planning.bench.hwh_bench import HWH_PLANNERS
-    from skysurf.planning.bench.ompl_planners import OMPL_BENCH_PLANNERS
+    from skysurf.bench.heuristics import HEURISTIC_PLANNERS
+    from skysurf.bench.hwh_bench import HWH_PLANNERS
+    from skysurf.bench.ompl_planners import OMPL_BENCH_PLANNERS
 
     for planner in (*HWH_PLANNERS, *OMPL_BENCH_PLANNERS, *HEURISTIC_PLANNERS):
         register_planner(planner)

@@ -17,7 +17,7 @@ __all__ = ["BenchPathsConfig", "HeuristicsConfig", "HwHBenchConfig", "registered
 
 def registered_planners() -> tuple[str, ...]:
     """Every registered benchmark planner, in table order (the default ``planners``)."""
-    from skysurf.planning.bench.planners import PLANNERS
+    from skysurf.bench.planners import PLANNERS
 
     return PLANNERS.names()
 
@@ -93,7 +93,7 @@ class BenchPathsConfig(_Section):
     @field_validator("planners")
     @classmethod
     def _registered(cls, names: tuple[str, ...]) -> tuple[str, ...]:
-        from skysurf.planning.bench.planners import PLANNERS
+        from skysurf.bench.planners import PLANNERS
         from skysurf.registry import UnknownNameError
 
         if not names:

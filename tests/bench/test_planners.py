@@ -13,17 +13,17 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from skysurf.errors import InputError
-from skysurf.planning.bench.config import BenchPathsConfig
-from skysurf.planning.bench.instances import make_instance
-from skysurf.planning.bench.planners import (
+from skysurf.bench.config import BenchPathsConfig
+from skysurf.bench.instances import make_instance
+from skysurf.bench.planners import (
     PLANNERS,
     anytime_planners,
     check_planner_plans,
     register_planner,
 )
-from skysurf.planning.bench.problem import PlanOutcome, PlanProblem
-from skysurf.planning.bench.runner import plan_problem, run_instance
+from skysurf.bench.problem import PlanOutcome, PlanProblem
+from skysurf.bench.runner import plan_problem, run_instance
+from skysurf.errors import InputError
 from skysurf.registry import RegistrationError
 from skysurf.world.nofly import NoFlyZones, random_irregular_zones
 
