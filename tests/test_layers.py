@@ -3,7 +3,8 @@
 - no cycle between skysurf's packages (skysurf.X.Y counts as package skysurf.X; every import
   counts, lazy ones inside functions and those only for type checking included);
 - only skysurf/fdm imports jsbsim;
-- the leaf modules (errors, units, seeds, geo, registry, interfaces) import no other layer;
+- the leaf modules (errors, units, seeds, geo, registry, atomic, interfaces) import no other
+  layer;
 - the scenario schema (skysurf.config) imports neither the brain (but the strategy registry)
   nor the simulation;
 - a brain package, imported with all its modules, loads neither jsbsim, the FDM, the
@@ -26,20 +27,18 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1] / "skysurf"
 BRAIN = ("agent", "cooperation", "guidance", "maps", "planning", "sensors", "interfaces")
-LEAVES = ("errors", "units", "seeds", "geo", "registry", "interfaces")
+LEAVES = ("errors", "units", "seeds", "geo", "registry", "atomic", "interfaces")
 # what importing a brain package must not load
 NOT_IN_BRAIN = ("jsbsim", "skysurf.fdm", "skysurf.autopilot", "skysurf.sim", "skysurf.world")
 NOT_IN_BRAIN += ("skysurf.config", "skysurf.analysis", "skysurf.experiments", "skysurf.tuning")
 
-# Cycles that other parts of issue #15 remove (the run-folder package); listed so that this
-# test catches every new cycle meanwhile. Delete an entry when its edge is gone.
+# Cycles that other parts of issue #15 remove (analysis and experiments, by the run-folder
+# work); listed so that this test catches every new cycle meanwhile. Delete an entry when its
+# edge is gone.
 PENDING_EDGES: frozenset[tuple[str, str]] = frozenset(
     {
-        ("analysis", "sim"),  # analysis reads sim.recorder's columns (-> skysurf.runfolder)
-        ("sim", "analysis"),  # the mission computes F1-F3 with analysis.metrics
-        ("tuning", "sim"),  # tuning.gains_io writes with sim.recorder's atomic helpers
         ("analysis", "experiments"),  # campaign_report reads experiments.tables
-        ("experiments", "analysis"),
+        ("experiments", "analysis"),  # tables reads analysis.metrics
     }
 )
 

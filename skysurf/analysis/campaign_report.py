@@ -49,6 +49,7 @@ from skysurf.analysis.report import (
     render_markdown,
     save_figure,
 )
+from skysurf.atomic import write_atomic
 from skysurf.errors import InputError
 from skysurf.experiments.tables import (
     TABLES,
@@ -58,7 +59,6 @@ from skysurf.experiments.tables import (
     summary_frame,
     write_tables,
 )
-from skysurf.runfolder.atomic import write_atomic
 
 __all__ = [
     "CAMPAIGN_FIGURES",

@@ -50,9 +50,9 @@ def _check(args: argparse.Namespace) -> None:
 
 
 def cmd(args: argparse.Namespace) -> int:
+    from skysurf.atomic import write_atomic, write_json
     from skysurf.fdm.airframe import resolve_airframe
     from skysurf.fdm.quiet import console
-    from skysurf.runfolder.atomic import write_atomic, write_json
     from skysurf.tuning.gains_io import write_gains
     from skysurf.tuning.plots import plot_before_after
     from skysurf.tuning.problem import TuningProblem

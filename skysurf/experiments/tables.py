@@ -316,7 +316,7 @@ def table_markdown(name: str, table: pd.DataFrame) -> str:
 
 def write_tables(campaign_dir: str | Path) -> dict[str, Path]:
     """Write tables/<name>.csv and tables/<name>.md for every table; return the CSV paths."""
-    from skysurf.runfolder.atomic import write_atomic
+    from skysurf.atomic import write_atomic
 
     d = Path(campaign_dir)
     runs, gliders = load_campaign(d)

@@ -10,8 +10,8 @@ last, ``summary.json``. Writers build :mod:`~skysurf.runfolder.rows` and a
 from importlib import import_module
 from typing import Any
 
+from skysurf.atomic import write_atomic, write_json
 from skysurf.runfolder import names
-from skysurf.runfolder.atomic import write_atomic, write_json
 from skysurf.runfolder.names import SCHEMA_VERSION
 from skysurf.runfolder.summary import ConstraintSummary, GliderSummary, Summary, upgrade
 

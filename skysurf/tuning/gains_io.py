@@ -23,9 +23,9 @@ from pathlib import Path
 
 import tomli_w
 
+from skysurf.atomic import write_atomic
 from skysurf.autopilot.autopilot import GAINS
 from skysurf.errors import InputError
-from skysurf.runfolder.atomic import write_atomic
 
 KNOWN_GAINS = frozenset(p for ps in GAINS.values() for p in ps)
 

@@ -1,5 +1,8 @@
 """One atomic write for every file skysurf produces: bytes, text, JSON, tables and figures.
 
+A leaf module (re-exported by :mod:`skysurf.runfolder`), so that every layer that writes a
+file, the tuner's gains files included, can use it without importing the run-folder reader.
+
 The data goes to a hidden temporary name beside the target and is renamed into place, so a
 reader (or a killed process) never sees a half-written file.
 """
