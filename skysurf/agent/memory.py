@@ -58,7 +58,10 @@ class MissionMemory:
     ) -> int | None:
         """An evaluation orbit ended: map the lift met at its core estimate with the climb
         measured (0 if too short to tell). Lift kept (exploited or chased) is marked entered
-        and shared; lift left is held off. Returns the feature id (None if not mapped)."""
+        and shared; lift left is held off. Returns the feature id (None if not mapped: a
+        strategy that keeps no maps maps nothing it meets)."""
+        if not self.strategy.keeps_maps:
+            return None
         lift_map = self.lift_map
         fid = lift_map.add(x_m, y_m, w_c_mps if w_c_mps is not None else 0.0, radius_m, t_s)
         self.record_lift(x_m, y_m, t_s)
@@ -79,7 +82,10 @@ class MissionMemory:
         t_s: float,
     ) -> int | None:
         """A climb ended: its measured strength updates the lift's feature (mapped afresh
-        here if it faded meanwhile) and is shared. Returns the feature id."""
+        here if it faded meanwhile) and is shared. Returns the feature id (None without
+        maps)."""
+        if not self.strategy.keeps_maps:
+            return None
         lift_map, fid = self.lift_map, feature_id
         if fid is not None and lift_map.get(fid) is not None:
             lift_map.update_strength(fid, climb_mps, t_s)

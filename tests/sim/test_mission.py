@@ -214,9 +214,20 @@ def test_run_folder_contract(tmp_path):
 
 
 def test_zero_knowledge_keeps_no_lift_map():
-    m = Mission(_quick(seed=5, strategy="zero-knowledge"))
-    m.run()
-    assert all(not gr.pilot.cfg.strategy.keeps_maps for gr in m.runs)
+    """Closed loop on one strong thermal: the zero-knowledge glider meets it and climbs in
+    it, yet maps nothing (no snapshot holds a feature); a non-cooperative one maps it."""
+    data = load_scenario(SCEN / "one_thermal.toml").model_dump()
+    data["duration_h"] = 0.1
+    maps = {}
+    for strategy in ("zero-knowledge", "non-cooperative"):
+        data["strategy"] = strategy
+        m, r = fly(parse_scenario(data, "one-thermal"))
+        assert r.summary["updrafts_exploited"] == 1, strategy
+        maps[strategy] = r.frames["maps"]
+        if strategy == "zero-knowledge":
+            assert not [f for gr in m.runs for f in gr.pilot.lift_map.features]
+    assert maps["zero-knowledge"].empty
+    assert (maps["non-cooperative"].strength_mps > 1.0).any()
 
 
 def test_a_climb_longer_than_the_map_horizon_does_not_lose_its_thermal():
