@@ -1,4 +1,5 @@
-"""skysurf.experiments.vs_paper on a tiny campaign: every section, the verdict, the legs."""
+"""skysurf.experiments.vs_paper and lift_use on a tiny campaign: every section, the verdict,
+the legs."""
 
 from __future__ import annotations
 
@@ -7,7 +8,7 @@ from pathlib import Path
 import pandas as pd
 import pytest
 
-from skysurf.experiments import CampaignSpec, parse_fleet, parse_seeds, run_campaign
+from skysurf.experiments import CampaignSpec, lift_use, parse_fleet, parse_seeds, run_campaign
 from skysurf.experiments import vs_paper as cvp
 from skysurf.experiments.tables import load_campaign
 
@@ -72,7 +73,7 @@ def test_every_flight_to_a_mapped_lift_gets_one_outcome():
         "engine",
     ]
     why = ["", "not found", "lift met", "w_c ok", "", "not found", "no lift", "", "Z_min"]
-    got = [cvp._outcome(to, why, i) for i, s in enumerate(to) if s == "go_to_mapped_lift"]
+    got = [lift_use._outcome(to, why, i) for i, s in enumerate(to) if s == "go_to_mapped_lift"]
     assert got == ["climbed", "not found at its position", "Z_min reached on the way"]
 
 
@@ -102,9 +103,9 @@ def test_fresh_encounters_count_entries_into_lift_and_what_followed():
             "state": state,
         }
     )
-    got = cvp.fresh_encounters(tel, 0.5, window_s=2.0)
+    got = lift_use.fresh_encounters(tel, 0.5, window_s=2.0)
     assert got == {"encounters": 2, "detected": 1, "on_motor": 1}
-    assert cvp.fresh_encounters(tel, 2.0)["encounters"] == 0
+    assert lift_use.fresh_encounters(tel, 2.0)["encounters"] == 0
 
 
 def test_neighbours_at_lift_count_the_others_within_the_radius():
@@ -125,8 +126,8 @@ def test_neighbours_at_lift_count_the_others_within_the_radius():
             "airborne": [True, True, True, False],  # glider 4 has landed: not counted
         }
     )
-    assert cvp.neighbours_at_lift(ev, tel, 1500.0) == (1, 2)
-    assert cvp.neighbours_at_lift(ev, tel, 2500.0) == (2, 2)
+    assert lift_use.neighbours_at_lift(ev, tel, 1500.0) == (1, 2)
+    assert lift_use.neighbours_at_lift(ev, tel, 2500.0) == (2, 2)
 
 
 def _synthetic(climb_a_s, climb_b_s, seeds=3, fleets=(2, 3)):
@@ -169,8 +170,8 @@ def test_a_mapped_lift_not_found_is_told_apart_by_the_truth():
             "life_s": [500.0, 300.0, 9000.0],
         }
     )
-    assert cvp.thermal_at_arrival(world, 400.0, 120.0, 0.0) == ("alive there", 100.0)
-    assert cvp.thermal_at_arrival(world, 400.0, 170.0, 0.0)[0] == "none near"  # 110 m > 60+100
-    assert cvp.thermal_at_arrival(world, 600.0, 1200.0, 0.0)[0] == "died first"
-    assert cvp.thermal_at_arrival(world, 1300.0, 1200.0, 0.0)[0] == "none near"  # 1000 s ago
-    assert cvp.thermal_at_arrival(world, 400.0, 2000.0, 0.0)[0] == "none near"  # a target
+    assert lift_use.thermal_at_arrival(world, 400.0, 120.0, 0.0) == ("alive there", 100.0)
+    assert lift_use.thermal_at_arrival(world, 400.0, 170.0, 0.0)[0] == "none near"  # 110 m > 60+100
+    assert lift_use.thermal_at_arrival(world, 600.0, 1200.0, 0.0)[0] == "died first"
+    assert lift_use.thermal_at_arrival(world, 1300.0, 1200.0, 0.0)[0] == "none near"  # 1000 s ago
+    assert lift_use.thermal_at_arrival(world, 400.0, 2000.0, 0.0)[0] == "none near"  # a target
