@@ -4,7 +4,9 @@ A change of structure must not change behaviour. This tool proves it: it checks 
 commit into a git worktree of its own, flies the reference runs there (`python -m skysurf
 run`, that commit's code and bundled airframe), and compares the run folders file by file.
 Parquet tables are compared as tables (columns, dtypes and every value, bit for bit; NaN
-equals NaN); JSON files key by key; anything else byte for byte. Only fields that are
+equals NaN); JSON and TOML files key by key (a key added to the resolved scenario shows as
+"only in new"); anything else byte for byte. A run whose tables and summary are identical
+is reported as flying identically even where its metadata differs. Only fields that are
 allowed to differ between two flights of the same run are ignored: versions and commit
 hashes, timestamps, wall-clock times and the path of the checkout's airframe folder.
 
@@ -27,6 +29,7 @@ import os
 import shutil
 import subprocess
 import sys
+import tomllib
 from collections.abc import Iterator
 from concurrent.futures import ThreadPoolExecutor
 from dataclasses import dataclass
@@ -199,6 +202,9 @@ def diff_folders(old: Path, new: Path) -> list[str]:
         elif name.endswith(".json"):
             ja, jb = json.loads(a.read_text()), json.loads(b.read_text())
             lines += [f"{name}: {d}" for d in _json_diff(ja, jb, "")]
+        elif name.endswith(".toml"):
+            ta, tb = tomllib.loads(a.read_text()), tomllib.loads(b.read_text())
+            lines += [f"{name}: {d}" for d in _json_diff(ta, tb, "")]
         elif a.read_bytes() != b.read_bytes():
             lines.append(f"{name}: bytes differ")
     return lines
@@ -228,19 +234,31 @@ def main(argv: list[str] | None = None) -> int:
     print(f"old {shas[0][:10]}  new {shas[1][:10]}  {len(specs)} runs")
     with ThreadPoolExecutor(max_workers=max(1, a.jobs)) as pool:
         list(pool.map(lambda j: fly(*j), jobs))
-    n_diff = 0
+    n_diff = n_flight = 0
     for spec in specs:
         old, new = (o / spec.name for o in outs)
         if not (old / "summary.json").is_file() or not (new / "summary.json").is_file():
-            print(f"{spec.name}: FAILED to fly on {'old' if not old.is_dir() else 'new'}")
+            print(f"{spec.name}: FAILED to fly")
             n_diff += 1
+            n_flight += 1
             continue
         lines = diff_folders(old, new)
-        print(f"{spec.name}: {'identical' if not lines else f'{len(lines)} differences'}")
+        flight = [x for x in lines if not x.startswith(("manifest.json", "scenario.toml"))]
+        if not lines:
+            verdict = "identical"
+        elif not flight:
+            verdict = f"flight identical; {len(lines)} metadata differences"
+        else:
+            verdict = f"{len(lines)} differences"
+        print(f"{spec.name}: {verdict}")
         for line in lines:
             print(f"    {line}")
         n_diff += bool(lines)
-    print(f"{len(specs) - n_diff} of {len(specs)} run folders identical")
+        n_flight += bool(flight)
+    print(
+        f"{len(specs) - n_diff} of {len(specs)} run folders identical; "
+        f"{len(specs) - n_flight} of {len(specs)} fly identically (tables and summary)"
+    )
     return 0 if n_diff == 0 else 1
 
 
