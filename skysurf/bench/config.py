@@ -35,7 +35,7 @@ def _check_box(box: _Box, name: str) -> None:
 
 
 class HwHBenchConfig(_Section):
-    """HwH's parameters in the benchmark (the paper-notes defaults)."""
+    """HwH's parameters in the benchmark (Alg. 3's defaults)."""
 
     hop_s: float = Field(1.0, gt=0.0)  # Delta_t, the 1 s decision step
     horizon_m: float = Field(500.0, gt=0.0)  # H_L
@@ -44,40 +44,41 @@ class HwHBenchConfig(_Section):
     # other planner gets. The extra planner "HwH_local" perceives only within H_L (Alg. 3's
     # visibility, the mission's default).
     visibility_m: float | None = Field(None, gt=0.0)
-    rho: float = Field(1.0, gt=0.0)
+    rho: float = Field(1.0, gt=0.0)  # rho of Eq. path1 (the weight of safety against length)
 
 
 class HeuristicsConfig(_Section):
     """pymoo heuristics on a waypoint encoding: lateral offsets at evenly spaced stations."""
 
-    waypoints: int = Field(8, ge=1, le=40)
-    pop_size: int = Field(40, ge=4)
-    generations: int = Field(60, ge=1)
-    offset_max_m: float = Field(2000.0, gt=0.0)
+    waypoints: int = Field(8, ge=1, le=40)  # stations along the straight line
+    pop_size: int = Field(40, ge=4)  # population size
+    generations: int = Field(60, ge=1)  # generations
+    offset_max_m: float = Field(2000.0, gt=0.0)  # largest lateral offset of a waypoint
 
 
 class BenchPathsConfig(_Section):
     """Settings of `skysurf bench-paths` (SI units; boxes are [x_min, y_min, x_max, y_max])."""
 
-    instances: int = Field(30, ge=1)
-    seed: int = Field(1, ge=0)
-    gliders: int = Field(3, ge=1)
-    zones: int = Field(10, ge=0)
-    zone_radius_min_m: float = Field(200.0, gt=0.0)
-    zone_radius_max_m: float = Field(450.0, gt=0.0)
-    zone_vertices_min: int = Field(5, ge=3)
-    zone_vertices_max: int = Field(9, ge=3)
-    zone_spikiness: float = Field(0.5, ge=0.0, lt=1.0)
+    instances: int = Field(30, ge=1)  # seeded instances
+    seed: int = Field(1, ge=0)  # the benchmark's seed
+    gliders: int = Field(3, ge=1)  # gliders per instance, planned in priority order
+    zones: int = Field(10, ge=0)  # no-fly zones per instance
+    zone_radius_min_m: float = Field(200.0, gt=0.0)  # smallest zone radius
+    zone_radius_max_m: float = Field(450.0, gt=0.0)  # largest zone radius
+    zone_vertices_min: int = Field(5, ge=3)  # fewest zone vertices
+    zone_vertices_max: int = Field(9, ge=3)  # most zone vertices
+    zone_spikiness: float = Field(0.5, ge=0.0, lt=1.0)  # 0: round zones; towards 1: spiky ones
     zone_gap_m: float = Field(20.0, ge=0.0)  # zones keep this apart from each other
     region_m: _Box = (0.0, 0.0, 6000.0, 6000.0)  # the planners' bounds (the paper's RoI)
     subarea_m: _Box = (800.0, 1400.0, 5200.0, 4600.0)  # where the zones lie
+    # one take-off box [x_min, y_min, x_max, y_max] per glider
     takeoff_zones_m: tuple[_Box, ...] = (
         (700.0, 200.0, 1300.0, 600.0),
         (2700.0, 200.0, 3300.0, 600.0),
         (4700.0, 200.0, 5300.0, 600.0),
     )
-    destination_m: tuple[float, float] = (3000.0, 5600.0)
-    dest_radius_m: float = Field(100.0, gt=0.0)
+    destination_m: tuple[float, float] = (3000.0, 5600.0)  # centre of the destination region
+    dest_radius_m: float = Field(100.0, gt=0.0)  # its radius
     alt_m: float = Field(300.0, gt=0.0)  # every glider flies at this altitude (worst case)
     airspeed_mps: float = Field(12.0, gt=0.0)  # one airspeed for every planner and the metric
     bank_max_deg: float = Field(30.0, gt=0.0, lt=90.0)  # turn-rate limit of eq_const5
@@ -87,8 +88,8 @@ class BenchPathsConfig(_Section):
     repair_rounds: int = Field(3, ge=0)  # OMPL: replans after a timed conflict
     planners: tuple[str, ...] = Field(default_factory=registered_planners)  # table order
     figure_instance: int = Field(0, ge=0)  # the instance drawn (the last one if fewer)
-    hwh: HwHBenchConfig = HwHBenchConfig()
-    heuristics: HeuristicsConfig = HeuristicsConfig()
+    hwh: HwHBenchConfig = HwHBenchConfig()  # HwH's parameters
+    heuristics: HeuristicsConfig = HeuristicsConfig()  # the pymoo heuristics' parameters
 
     @field_validator("planners")
     @classmethod

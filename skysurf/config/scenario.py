@@ -4,7 +4,7 @@ Units are SI with the unit in every name; positions are in the local flat-earth 
 region of interest (x east, y north, metres, origin at the RoI's south-west corner); altitudes
 are above sea level (the paper's flat ground is at ``region.ground_alt_m``, default 0 m).
 Headings are compass degrees (0 north, 90 east). Every default is the paper's value or the
-default the reading notes (paper-notes sections 1 and 3) settle on, so an empty scenario with
+default skysurf settles on where the paper is silent (docs/design.md), so an empty scenario with
 only a ``name`` is the paper's setup.
 
 Rules that span sections (starts inside the RoI, start altitudes below Z_max, fixed thermals
@@ -75,7 +75,7 @@ Bool = Annotated[bool, Strict()]
 Str = Annotated[str, Strict()]
 
 
-# The paper's world (paper-notes sec. 1): 598 thermals with lives of 6-10 min and 1790 targets
+# The paper's world (its Sec. 5): 598 thermals with lives of 6-10 min and 1790 targets
 # with lives of 6-30 min over 6 h in 36 km2. With a pre-warmed (stationary) birth process the
 # expected count is rate * area * (T + mean life), so the rates are
 #   thermals: 598 / (36 km2 * (6 h + 480 s))  = 2.708 per km2 per hour,
@@ -137,10 +137,13 @@ def _simple_polygon(pts: _Vertices) -> _Vertices:
 class RegionConfig(_Section):
     """[region]: the RoI polygon in the local frame and the frame's geodetic origin."""
 
+    # the RoI: a simple polygon's vertices [x_m, y_m], open (the last is not the first)
     polygon_m: tuple[tuple[Float, Float], ...] = _PAPER_SQUARE
+    # latitude of the local frame's origin (JSBSim and replays)
     origin_lat_deg: Float = Field(43.6, gt=-90.0, lt=90.0)
+    # longitude of the local frame's origin
     origin_lon_deg: Float = Field(1.45, ge=-180.0, le=180.0)
-    ground_alt_m: Float = 0.0
+    ground_alt_m: Float = 0.0  # height of the flat ground above sea level
 
     @field_validator("polygon_m")
     @classmethod
@@ -176,15 +179,18 @@ class RegionConfig(_Section):
 class AircraftConfig(_Section):
     """[aircraft]: the airframe folder and the scenario's overrides of its metadata."""
 
+    # airframe folder: a bundled airframe's name or a path (relative: beside the scenario)
     folder: Str = Field(DEFAULT_AIRFRAME, min_length=1)
+    # battery capacity; unset: the airframe's airframe.toml
     battery_wh: Float | None = Field(None, gt=0.0)
+    # camera's full cone angle; unset: the airframe's
     camera_fov_deg: Float | None = Field(None, gt=0.0, lt=180.0)
     # autopilot gains (a `skysurf tune` gains.toml) every glider starts with; a relative
     # path is looked up beside the scenario file
     gains_file: Str | None = Field(None, min_length=1)
 
     def effective_battery_wh(self, metadata: AirframeMetadata) -> float:
-        """Battery capacity: the scenario's value, else the airframe's (DESIGN precedence)."""
+        """Battery capacity: the scenario's value, else the airframe's."""
         return metadata.battery.capacity_wh if self.battery_wh is None else self.battery_wh
 
     def effective_camera_fov_deg(self, metadata: AirframeMetadata) -> float:
@@ -195,11 +201,11 @@ class AircraftConfig(_Section):
 class RatesConfig(_Section):
     """[rates]: loop rates in Hz; each slower rate divides the one above it evenly."""
 
-    fdm_hz: Int = Field(120, gt=0)
-    wind_hz: Int = Field(30, gt=0)
-    guidance_hz: Int = Field(10, gt=0)
-    decision_hz: Int = Field(1, gt=0)
-    telemetry_hz: Int = Field(1, gt=0)
+    fdm_hz: Int = Field(120, gt=0)  # JSBSim and its autopilot loops
+    wind_hz: Int = Field(30, gt=0)  # the thermal field evaluated at each glider (held in between)
+    guidance_hz: Int = Field(10, gt=0)  # setpoints, and the separation and no-fly monitors
+    decision_hz: Int = Field(1, gt=0)  # sensing, the state machine, maps, radio and the manager
+    telemetry_hz: Int = Field(1, gt=0)  # rows of telemetry.parquet per glider and second
 
     @model_validator(mode="after")
     def _divide(self) -> RatesConfig:
@@ -230,10 +236,10 @@ class RatesConfig(_Section):
 class StartSpec(_Section):
     """One glider's start: position, altitude (None: ``gliders.start_alt_m``) and heading."""
 
-    x_m: Float
-    y_m: Float
-    alt_m: Float | None = None
-    heading_deg: Float = Field(0.0, ge=-360.0, le=360.0)
+    x_m: Float  # start east of the origin
+    y_m: Float  # start north of the origin
+    alt_m: Float | None = None  # start altitude; unset: gliders.start_alt_m
+    heading_deg: Float = Field(0.0, ge=-360.0, le=360.0)  # initial heading, compass degrees
 
 
 UnmanagedPatterns = Literal["independent", "edge_sweep"]
@@ -250,12 +256,14 @@ class GlidersConfig(_Section):
     """[gliders]: fleet size, start altitude, optional explicit starts, how unmanaged gliders
     pick their first pattern, and the sweep edge rule."""
 
-    count: Int = Field(4, ge=1, le=6)
-    start_alt_m: Float = 500.0
+    count: Int = Field(4, ge=1, le=6)  # fleet size
+    start_alt_m: Float = 500.0  # start altitude of every glider without its own
+    # explicit starts, one per glider (at least count); unset: spread along the RoI's south
     start: tuple[StartSpec, ...] | None = None
+    # how gliders without the manager pick their first pattern (see the type)
     unmanaged_patterns: UnmanagedPatterns = "independent"
     # Alg. 2's sweep edge for every strategy: "min_width" (lanes along a strip) or "paper"
-    # (the literal reading: across it); they agree on a square. README, "Sweep lines".
+    # (the literal reading: across it); they agree on a square (docs/design.md, "Sweep lines").
     sweep_edge: SweepRule = "min_width"
 
     @model_validator(mode="after")
@@ -279,13 +287,13 @@ class FixedThermal(_Section):
     and life are then chosen by :func:`skysurf.world.thermals.mature_thermal`); otherwise it is
     born at ``birth_s`` and lives ``life_s`` with the usual lifecycle."""
 
-    x_m: Float
-    y_m: Float
-    radius_m: Float = Field(gt=0.0)
-    core_mps: Float = Field(gt=0.0)
-    birth_s: Float = Field(0.0, ge=0.0)
-    life_s: Float | None = Field(None, gt=0.0)
-    mature: Bool = False
+    x_m: Float  # centre east
+    y_m: Float  # centre north
+    radius_m: Float = Field(gt=0.0)  # radius r_w
+    core_mps: Float = Field(gt=0.0)  # core updraft V_w0
+    birth_s: Float = Field(0.0, ge=0.0)  # birth time
+    life_s: Float | None = Field(None, gt=0.0)  # life (required unless mature)
+    mature: Bool = False  # full strength over the whole mission
 
     @model_validator(mode="after")
     def _life(self) -> FixedThermal:
@@ -300,23 +308,25 @@ class FixedThermal(_Section):
 
 
 class ThermalsConfig(_Section):
-    """[thermals]: the random birth process (paper-notes sec. 1 and 3) and listed thermals.
+    """[thermals]: the random birth process (the paper's statistics) and listed thermals.
 
     ``enabled = false`` removes every thermal, random and listed; ``rate_per_km2_h = 0``
     keeps only the listed ones. ``model`` names the updraft shape, a registered thermal
     model (:data:`skysurf.world.thermals.THERMAL_MODELS`; default Gedeon, the paper's)."""
 
-    enabled: Bool = True
-    model: Str = "gedeon"
+    enabled: Bool = True  # false: no thermals at all, random or listed
+    model: Str = "gedeon"  # the updraft shape, a registered thermal model
+    # births of random thermals per km2 and hour (0: only the listed ones)
     rate_per_km2_h: Float = Field(PAPER_THERMAL_RATE_PER_KM2_H, ge=0.0)
-    life_min_s: Float = Field(360.0, gt=0.0)
-    life_max_s: Float = Field(600.0, gt=0.0)
-    radius_min_m: Float = Field(50.0, gt=0.0)
-    radius_max_m: Float = Field(100.0, gt=0.0)
-    core_min_mps: Float = Field(0.1, ge=0.0)
-    core_max_mps: Float = Field(4.0, gt=0.0)
+    life_min_s: Float = Field(360.0, gt=0.0)  # shortest life of a random thermal
+    life_max_s: Float = Field(600.0, gt=0.0)  # longest life
+    radius_min_m: Float = Field(50.0, gt=0.0)  # smallest radius r_w
+    radius_max_m: Float = Field(100.0, gt=0.0)  # largest radius
+    core_min_mps: Float = Field(0.1, ge=0.0)  # weakest core updraft V_w0
+    core_max_mps: Float = Field(4.0, gt=0.0)  # strongest core updraft
+    # a new thermal's centre keeps this far from the live ones (0: anywhere)
     min_separation_m: Float = Field(0.0, ge=0.0)
-    fixed: tuple[FixedThermal, ...] = ()
+    fixed: tuple[FixedThermal, ...] = ()  # listed thermals, beside the random ones
 
     @field_validator("model")
     @classmethod
@@ -337,21 +347,22 @@ class ThermalsConfig(_Section):
 class FixedTarget(_Section):
     """One listed target, alive on [birth_s, birth_s + life_s)."""
 
-    x_m: Float
-    y_m: Float
-    birth_s: Float = Field(0.0, ge=0.0)
-    life_s: Float = Field(gt=0.0)
+    x_m: Float  # position east
+    y_m: Float  # position north
+    birth_s: Float = Field(0.0, ge=0.0)  # birth time
+    life_s: Float = Field(gt=0.0)  # life
 
 
 class TargetsConfig(_Section):
     """[targets]: the random birth process of targets (lives uniform in [life_min_s,
     life_max_s], pre-warmed) and listed targets; ``enabled = false`` removes them all."""
 
-    enabled: Bool = True
+    enabled: Bool = True  # false: no targets at all
+    # births of random targets per km2 and hour
     rate_per_km2_h: Float = Field(PAPER_TARGET_RATE_PER_KM2_H, ge=0.0)
-    life_min_s: Float = Field(360.0, gt=0.0)
-    life_max_s: Float = Field(1800.0, gt=0.0)
-    fixed: tuple[FixedTarget, ...] = ()
+    life_min_s: Float = Field(360.0, gt=0.0)  # shortest life of a random target
+    life_max_s: Float = Field(1800.0, gt=0.0)  # longest life
+    fixed: tuple[FixedTarget, ...] = ()  # listed targets, beside the random ones
 
     @model_validator(mode="after")
     def _ranges(self) -> TargetsConfig:
@@ -372,36 +383,48 @@ class TargetsConfig(_Section):
 class WindConfig(_Section):
     """[wind]: an optional uniform horizontal wind; thermals drift with it."""
 
-    east_mps: Float = 0.0
-    north_mps: Float = 0.0
+    east_mps: Float = 0.0  # wind towards the east
+    north_mps: Float = 0.0  # wind towards the north
 
 
 class SoaringConfig(_Section):
-    """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset
-    (paper-notes sec. 1 for Z_min and Z_max, sec. 3 "Thresholds" and "sensing" for the rest)."""
+    """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset (Z_min
+    and Z_max are the paper's; the rest are skysurf's readings of it, docs/design.md)."""
 
     # Alg. 1's thresholds: their defaults are written once, in interfaces.thresholds
-    z_min_m: Float = Thresholds.z_min_m
-    z_m: Float = Thresholds.z_m
-    z_max_m: Float = Thresholds.z_max_m
+    z_min_m: Float = Thresholds.z_min_m  # Z_min: below it the motor starts
+    z_m: Float = Thresholds.z_m  # Z: the motor climbs to it, and a glider below it needs lift
+    z_max_m: Float = Thresholds.z_max_m  # Z_max: a climb in lift ends here
+    # Delta_map: the farthest a mapped lift is flown to
     delta_map_m: Float = Field(Thresholds.delta_map_m, gt=0.0)
+    # Delta_l: a lift entered this recently is not headed for again
     delta_l_s: Float = Field(Thresholds.delta_l_s, gt=0.0)
+    # above Z, a mapped lift is headed for only if it promises at least this altitude gain
     mapped_lift_min_gain_m: Float = Field(Thresholds.mapped_lift_min_gain_m, ge=0.0)
+    # w_c_min: the least climb rate worth circling for
     w_c_min_mps: Float = Field(Thresholds.w_c_min_mps, ge=0.0)
+    # tau_t: a target is monitored this long after its first detection
     tau_t_s: Float = Field(30.0, gt=0.0)
+    # Delta_t: a target's map entry is refreshed at most this often
     delta_t_s: Float = Field(10.0, gt=0.0)
+    # battery share at which a glider ends its mission
     reserve_frac: Float = Field(Thresholds.reserve_frac, ge=0.0, lt=1.0)
+    # c_max: the lift map forgets a feature linearly over this time
     c_max_s: Float = Field(600.0, gt=0.0)
+    # netto above this, for lift_window_s, is lift met
     lift_threshold_mps: Float = Field(0.3, ge=0.0)
-    lift_window_s: Float = Field(2.0, gt=0.0)
+    lift_window_s: Float = Field(2.0, gt=0.0)  # how long netto must stay above the threshold
+    # lambda of F3: the weight of the battery energy used
     lambda_penalty: Float = Field(1.0, ge=0.0)
+    # T_r: gliders within it hear each other (relayed through connected ones)
     radio_range_m: Float = Field(4000.0, gt=0.0)
-    r_safe_m: Float = Field(30.0, ge=0.0)
+    r_safe_m: Float = Field(30.0, ge=0.0)  # R_safe: the 3-D separation every glider keeps
     hwh: Bool = True  # HwH plans between waypoints (collision and no-fly avoidance)
     hwh_horizon_m: Float = Field(500.0, gt=0.0)  # H_L
     hwh_horizon_s: Float = Field(60.0, gt=0.0)  # H_T
     hwh_rho: Float = Field(1.0, gt=0.0)  # rho of Eq. path1
-    q_u_m: Float = Field(1000.0, gt=0.0)
+    q_u_m: Float = Field(1000.0, gt=0.0)  # Q_u: exploration picks cells within this distance
+    # cell size of the lift-probability and mission grids
     lift_grid_cell_m: Float = Field(200.0, gt=0.0)
 
     @model_validator(mode="after")
@@ -422,8 +445,8 @@ class SoaringConfig(_Section):
 class NoFlyZone(_Section):
     """One [[no_fly]] zone: a simple polygon (local frame, metres) no glider may plan into."""
 
-    name: Str = ""
-    polygon_m: tuple[tuple[Float, Float], ...]
+    name: Str = ""  # for messages and figures
+    polygon_m: tuple[tuple[Float, Float], ...]  # the zone: a simple polygon's vertices [x_m, y_m]
 
     @field_validator("polygon_m")
     @classmethod
@@ -440,10 +463,10 @@ class FaultSpec(_Section):
     registered ``kind`` (:data:`skysurf.faults.FAULT_KINDS`). Today's only kind, ``lost``, is a
     radio or airframe failure: the glider is retired, the mission goes on."""
 
-    glider: Int = Field(ge=1)
-    at_s: Float = Field(ge=0.0)
-    kind: Str = "lost"
-    reason: Str = "injected fault"
+    glider: Int = Field(ge=1)  # the glider (1-based)
+    at_s: Float = Field(ge=0.0)  # when
+    kind: Str = "lost"  # a registered fault kind
+    reason: Str = "injected fault"  # logged with the fault event
 
     @field_validator("kind")
     @classmethod
@@ -455,7 +478,7 @@ class AutopilotConfig(_Section):
     """[autopilot]: which inner loop flies the attitude channels, a registered one
     (:data:`skysurf.autopilot.inner_loops.INNER_LOOPS`; default ``pid``, today's)."""
 
-    inner_loop: Str = "pid"
+    inner_loop: Str = "pid"  # the inner loop flying the attitude channels (a registered name)
 
     @field_validator("inner_loop")
     @classmethod
@@ -470,12 +493,12 @@ class TuningConfig(_Section):
     """[tuning]: periodic gain tuning during the mission ("within time horizons", Sec. 4.4),
     off by default. Each horizon tunes in a sandbox FDM and retunes the live autopilot."""
 
-    enabled: Bool = False
-    period_s: Float = Field(600.0, gt=0.0)
-    first_s: Float | None = Field(None, ge=0.0)
-    channel: TuningChannel = "all"
+    enabled: Bool = False  # retune every glider's autopilot during the mission
+    period_s: Float = Field(600.0, gt=0.0)  # time between tunings
+    first_s: Float | None = Field(None, ge=0.0)  # first tuning; unset: one period in
+    channel: TuningChannel = "all"  # the gains tuned
     method: Str = "dlnt"  # a registered tuning method (skysurf.tuning.methods)
-    budget: Int = Field(40, ge=1)
+    budget: Int = Field(40, ge=1)  # episodes flown per tuning
 
     @field_validator("method")
     @classmethod
@@ -488,8 +511,8 @@ class TuningConfig(_Section):
 class OutputConfig(_Section):
     """[output]: what a run writes besides telemetry."""
 
-    map_snapshot_s: Float = Field(60.0, gt=0.0)
-    progress: Bool = True
+    map_snapshot_s: Float = Field(60.0, gt=0.0)  # period of the lift-map snapshots in maps.parquet
+    progress: Bool = True  # a progress bar on a terminal
 
 
 # --------------------------------------------------------------------------------------------
@@ -498,12 +521,13 @@ class OutputConfig(_Section):
 
 
 class Scenario(_Section):
-    """A whole scenario file, validated. Defaults: the paper's setup (paper-notes sec. 1)."""
+    """A whole scenario file, validated. Defaults: the paper's setup."""
 
-    name: Str = Field(min_length=1)
-    description: Str = ""
+    name: Str = Field(min_length=1)  # the scenario's name (run folders and reports use it)
+    description: Str = ""  # one line about the scenario, for people
+    # the seed every random stream of a run derives from (the world, each glider, planners)
     seed: Int = Field(1, ge=0)
-    duration_h: Float = Field(6.0, gt=0.0)
+    duration_h: Float = Field(6.0, gt=0.0)  # mission length in hours
     # a name in skysurf.cooperation.strategies.STRATEGIES (plug-ins included)
     strategy: Str = "non-cooperative"
     region: RegionConfig = RegionConfig()
