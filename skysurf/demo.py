@@ -105,3 +105,25 @@ def format_rows(rows: list[DemoRow]) -> str:
             f"{r.tas_mps:8.2f} {r.bank_deg:9.1f} {r.lift_mps:9.2f} {r.vario_mps:10.2f}"
         )
     return "\n".join(lines)
+
+
+@dataclass(frozen=True)
+class Climb:
+    """What the circling part of the demo achieved."""
+
+    circled_s: float
+    start_alt_m: float
+    end_alt_m: float
+
+    @property
+    def rate_mps(self) -> float:
+        return (self.end_alt_m - self.start_alt_m) / self.circled_s
+
+
+def climb(rows: list[DemoRow]) -> Climb | None:
+    """The climb from the first to the last circling row (None with fewer than two)."""
+    circling = [r for r in rows if r.phase == "circle"]
+    if len(circling) < 2:
+        return None
+    a, b = circling[0], circling[-1]
+    return Climb(b.t_s - a.t_s, a.alt_m, b.alt_m)

@@ -86,32 +86,12 @@ _SOURCE = "command line"
 
 def parse_fleet(text: str | int | Sequence[int]) -> tuple[int, ...]:
     """Fleet sizes from "2-6", "2,4", "3" or "2-3,6" (ascending, without repeats)."""
-    if isinstance(text, bool):
-        raise ValueError(f"fleet sizes: expected e.g. '2-6' or '2,4', got {text!r}")
-    if isinstance(text, int):
-        parts: list[str] = [str(text)]
-    elif isinstance(text, str):
-        parts = [p.strip() for p in text.split(",")]
-    else:
-        parts = [str(v) for v in text]
-    sizes: set[int] = set()
-    for part in parts:
-        if not part:
-            raise ValueError(f"fleet sizes: empty item in {text!r} (expected e.g. '2-6' or '2,4')")
-        lo_s, sep, hi_s = part.partition("-")
-        try:
-            lo = int(lo_s)
-            hi = int(hi_s) if sep else lo
-        except ValueError:
-            raise ValueError(
-                f"fleet sizes: {part!r} is not a number or a range like '2-6'"
-            ) from None
-        if lo < 1:
-            raise ValueError(f"fleet sizes: {part!r}: a fleet has at least 1 glider")
-        if hi < lo:
-            raise ValueError(f"fleet sizes: {part!r}: the range goes down ({lo} > {hi})")
-        sizes.update(range(lo, hi + 1))
-    return tuple(sorted(sizes))
+    from skysurf.ranges import parse_int_list
+
+    try:
+        return parse_int_list(text, minimum=1)
+    except ValueError as exc:
+        raise ValueError(f"fleet sizes: {exc} (a fleet has at least 1 glider)") from None
 
 
 def parse_strategies(text: str | Sequence[str]) -> tuple[str, ...]:
@@ -138,14 +118,19 @@ def parse_strategies(text: str | Sequence[str]) -> tuple[str, ...]:
 
 
 def parse_seeds(n: int | str) -> tuple[int, ...]:
-    """``--seeds N`` -> the seeds 1..N."""
-    try:
+    """Seeds from "1-5", "3,7" or "1-3,9"; a bare number N (the older spelling) means the
+    seeds 1..N."""
+    from skysurf.ranges import is_bare_number, parse_int_list
+
+    if is_bare_number(n):
         k = int(n)
-    except (TypeError, ValueError):
-        raise ValueError(f"seeds: expected a number of seeds, got {n!r}") from None
-    if isinstance(n, bool) or k < 1 or str(k) != str(n).strip():
-        raise ValueError(f"seeds: expected a whole number of seeds >= 1, got {n!r}")
-    return tuple(range(1, k + 1))
+        if k < 1:
+            raise ValueError(f"seeds: expected a whole number of seeds >= 1, got {n!r}")
+        return tuple(range(1, k + 1))
+    try:
+        return parse_int_list(n, minimum=0)
+    except ValueError as exc:
+        raise ValueError(f"seeds: {exc}") from None
 
 
 def run_id(strategy: str, n_gliders: int, seed: int) -> str:

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from skysurf.autopilot.channels import STEP_TESTS
 from skysurf.autopilot.steps import SPECS, measure_step
 from skysurf.fdm.airframe import Airframe, resolve_airframe
 from skysurf.tuning.episode import Episode, EpisodeConfig, fly_episode
@@ -30,18 +31,6 @@ from skysurf.tuning.reference import OBJECTIVES, TRACKED, TRAIN, Reference
 from skysurf.tuning.space import SearchSpace
 
 OVER_BUDGET = 1e3  # objective and violation of a request past the budget (never flown)
-
-# The step tests a channel's gains act on (the heading loop commands the roll loop, the
-# altitude and airspeed loops command the pitch loop, the yaw damper acts on both turns).
-STEP_TESTS: dict[str, tuple[str, ...]] = {
-    "roll": ("roll", "heading"),
-    "heading": ("heading",),
-    "pitch": ("pitch", "altitude", "airspeed"),
-    "altitude": ("altitude",),
-    "airspeed": ("airspeed",),
-    "yaw": ("roll", "heading"),
-    "all": tuple(SPECS),
-}
 
 
 def step_check(gains: Mapping[str, float], airframe, channels=tuple(SPECS)) -> list[dict]:

@@ -144,7 +144,7 @@ def _scenario(tmp_path: Path, bench: str) -> Path:
 
 
 def test_bad_bench_keys_are_input_errors(tmp_path):
-    from skysurf.cli.bench_paths import load_bench_config
+    from skysurf.experiments.bench_paths import load_bench_config
 
     with pytest.raises(InputError) as e:
         load_bench_config(_scenario(tmp_path, "[bench_paths]\nzonez = 3\n"))
