@@ -17,10 +17,15 @@ from skysurf.fdm.quiet import divert_native_stdout
 EXIT_USER_ERROR = 2
 
 
+class _Parser(argparse.ArgumentParser):
+    """argparse with the house rule for bad input: one line on stderr, exit 2."""
+
+    def error(self, message: str):
+        self.exit(EXIT_USER_ERROR, f"{self.prog}: error: {message} (see {self.prog} --help)\n")
+
+
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(
-        prog="skysurf", description="Cooperative soaring gliders in JSBSim."
-    )
+    p = _Parser(prog="skysurf", description="Cooperative soaring gliders in JSBSim.")
     p.add_argument("--version", action="version", version=f"skysurf {__version__}")
     sub = p.add_subparsers(dest="command", required=True)
     from skysurf.cli import (

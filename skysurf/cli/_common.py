@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import json
 
 from skysurf.fdm.quiet import console
 
@@ -12,11 +13,32 @@ def say(text: str) -> None:
     print(text, file=console())
 
 
+def say_json(obj) -> None:
+    """Print `obj` as one line of JSON (NaN and infinities become null)."""
+    say(json.dumps(_finite(obj), allow_nan=False))
+
+
+def _finite(v):
+    import math
+
+    if isinstance(v, float) and not math.isfinite(v):
+        return None
+    if isinstance(v, dict):
+        return {k: _finite(x) for k, x in v.items()}
+    if isinstance(v, list | tuple):
+        return [_finite(x) for x in v]
+    return v
+
+
 def load(args: argparse.Namespace):
-    """The scenario named on the command line (or the bundled default) with overrides."""
+    """The scenario named on the command line (or the bundled default) with the overrides
+    of the options the command has (--gliders, --strategy, --seed, --duration-h,
+    --aircraft, --thermal-model)."""
     from pathlib import Path
 
-    from skysurf.config.loader import default_scenario, load_scenario, scenario_with
+    from skysurf.cli import names
+    from skysurf.cli.options import one_fleet_size
+    from skysurf.config.loader import default_scenario, load_scenario, parse_scenario, scenario_with
 
     if args.scenario:
         path = Path(args.scenario)
@@ -24,19 +46,23 @@ def load(args: argparse.Namespace):
     else:
         path = None
         scenario = default_scenario()
+    source = path or "<default>"
     overrides = {}
-    for key, attr in (
-        ("gliders", "gliders"),
-        ("strategy", "strategy"),
-        ("seed", "seed"),
-        ("duration_h", "duration_h"),
-        ("aircraft", "aircraft"),
-    ):
-        value = getattr(args, attr, None)
+    if getattr(args, "gliders", None) is not None:
+        overrides["gliders"] = one_fleet_size(args)
+    if getattr(args, "strategy", None) is not None:
+        overrides["strategy"] = names.check(names.strategies(), args.strategy, "--strategy")
+    for key in ("seed", "duration_h", "aircraft"):
+        value = getattr(args, key, None)
         if value is not None:
             overrides[key] = value
     if overrides:
-        scenario = scenario_with(scenario, source=path or "<default>", **overrides)
+        scenario = scenario_with(scenario, source=source, **overrides)
+    model = getattr(args, "thermal_model", None)
+    if model is not None:
+        data = scenario.model_dump()
+        data["thermals"]["model"] = names.check(names.thermal_models(), model, "--thermal-model")
+        scenario = parse_scenario(data, source)
     return scenario, path
 
 

@@ -3,15 +3,15 @@
 from __future__ import annotations
 
 import argparse
-import json
 
-from skysurf.cli._common import say
+from skysurf.cli import options as opt
+from skysurf.cli._common import say, say_json
 
 
 def register(sub) -> None:
     pol = sub.add_parser("polar", help="fly the glide polar in JSBSim")
-    pol.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
-    pol.add_argument("--json", action="store_true", help="print JSON")
+    opt.add_aircraft(pol)
+    opt.add_json(pol)
     pol.set_defaults(func=cmd)
 
 
@@ -19,5 +19,8 @@ def cmd(args: argparse.Namespace) -> int:
     from skysurf.autopilot.polar import fly_polar
 
     polar = fly_polar(args.aircraft)
-    say(json.dumps(polar.to_dict()) if args.json else polar.format_table())
+    if args.json:
+        say_json(polar.to_dict())
+    else:
+        say(polar.format_table())
     return 0

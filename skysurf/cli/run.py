@@ -4,20 +4,23 @@ from __future__ import annotations
 
 import argparse
 
-from skysurf.cli._common import load, say
-from skysurf.cooperation.strategies import STRATEGIES
+from skysurf.cli import options as opt
+from skysurf.cli._common import load, say, say_json
 
 
 def register(sub) -> None:
     run = sub.add_parser("run", help="fly a scenario (default: the paper area, 4 gliders, 1 h)")
-    run.add_argument("scenario", nargs="?", default=None, help="scenario TOML file")
-    run.add_argument("--gliders", type=int, default=None, help="number of gliders")
-    run.add_argument("--strategy", default=None, help=f"one of: {', '.join(STRATEGIES.names())}")
-    run.add_argument("--seed", type=int, default=None, help="scenario seed")
-    run.add_argument("--duration-h", type=float, default=None, help="mission length in hours")
-    run.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
-    run.add_argument("--out", metavar="DIR", default=None, help="run folder")
-    run.add_argument("--quiet", action="store_true", help="no progress bar")
+    opt.add_scenario(run, optional=True)
+    opt.add_gliders(run, several=False)
+    opt.add_strategy(run)
+    opt.add_seed(run)
+    opt.add_duration_h(run)
+    opt.add_thermal_model(run)
+    opt.add_aircraft(run)
+    opt.add_out(run, "run folder")
+    opt.add_force(run)
+    opt.add_quiet(run)
+    opt.add_json(run)
     run.add_argument("--report", action="store_true", help="add the report to the run folder")
     run.set_defaults(func=cmd)
 
@@ -32,16 +35,15 @@ def cmd(args: argparse.Namespace) -> int:
     from skysurf.sim.run import free_run_dir, summary_table, write_run
 
     scenario, path = load(args)
-    started = datetime.now(UTC)
-    mission = Mission(scenario, path)
-    out = (
-        Path(args.out)
-        if args.out
-        else free_run_dir(
+    if args.out:
+        out = opt.claim_output(Path(args.out), args.force)
+    else:
+        out = free_run_dir(
             Path("runs") / f"{scenario.name}_{scenario.strategy}_g{scenario.gliders.count}"
             f"_s{scenario.seed}"
         )
-    )
+    started = datetime.now(UTC)
+    mission = Mission(scenario, path)
     duration = mission.duration_s
     bar = None
     show = scenario.output.progress and not args.quiet and _sys.stderr.isatty()
@@ -67,10 +69,17 @@ def cmd(args: argparse.Namespace) -> int:
     if bar is not None:
         bar.close()
     write_run(mission, result, out, dump_scenario(scenario), started)
-    say(summary_table(result.summary))
+    report = None
     if args.report:
         from skysurf.analysis.report import write_report
 
-        say(f"report: {write_report(out)}")
+        report = write_report(out)
+    if args.json:
+        doc = {"run_dir": str(out), "summary": result.summary}
+        say_json({**doc, "report": str(report)} if report else doc)
+        return 0
+    say(summary_table(result.summary))
+    if report:
+        say(f"report: {report}")
     say(f"run folder: {out}")
     return 0

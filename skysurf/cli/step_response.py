@@ -1,42 +1,71 @@
-"""`skysurf step-response`: step one autopilot channel in closed loop and measure it."""
+"""`skysurf step-response`: step autopilot channels in closed loop and measure them."""
 
 from __future__ import annotations
 
 import argparse
-import json
+from pathlib import Path
 
-from skysurf.cli._common import say
+from skysurf.cli import names
+from skysurf.cli import options as opt
+from skysurf.cli._common import say, say_json
 from skysurf.units import DEG_PER_RAD
 
 
 def register(sub) -> None:
     st = sub.add_parser("step-response", help="step one autopilot channel in closed loop")
     st.add_argument(
-        "--channel", required=True, choices=["roll", "pitch", "heading", "altitude", "airspeed"]
+        "--channel",
+        required=True,
+        metavar="NAME",
+        help="the channel, as `tune` takes it (yaw and all fly the tests their gains act on)",
     )
-    st.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
-    st.add_argument("--json", action="store_true", help="print JSON")
+    opt.add_aircraft(st)
+    opt.add_json(st)
     st.add_argument("--plot", metavar="FILE", default=None, help="write a PNG of the response")
+    opt.add_force(st)
     st.set_defaults(func=cmd)
 
 
+def _plot_path(plot: str, channel: str, several: bool) -> Path:
+    p = Path(plot)
+    return p.with_name(f"{p.stem}_{channel}{p.suffix}") if several else p
+
+
 def cmd(args: argparse.Namespace) -> int:
+    from skysurf.autopilot.channels import steps_of
+
+    channel = names.check(names.channels(), args.channel, "--channel")
+    tests = steps_of(channel)
+    several = len(tests) > 1
+    plots = {}
+    if args.plot:
+        for ch in tests:
+            plots[ch] = opt.claim_output(_plot_path(args.plot, ch, several), args.force, "--plot")
     from skysurf.autopilot.steps import measure_step, plot_step
 
-    result = measure_step(args.channel, args.aircraft)
-    if args.plot:
-        plot_step(result, args.plot)
-    d = result.to_dict()
+    results = []
+    for ch in tests:
+        result = measure_step(ch, args.aircraft)
+        if ch in plots:
+            plot_step(result, plots[ch])
+        results.append(result)
     if args.json:
-        say(json.dumps(d))
+        docs = [r.to_dict() for r in results]
+        say_json(docs if several else docs[0])
         return 0
+    for result in results:
+        _print(result, plots.get(result.channel))
+    return 0
+
+
+def _print(result, plot: Path | None) -> None:
+    d = result.to_dict()
     unit = "deg" if result.unit == "rad" else result.unit
     scale = DEG_PER_RAD if result.unit == "rad" else 1.0
-    say(f"{args.channel} step of {result.step * scale:+.3g} {unit} (JSBSim closed loop)")
+    say(f"{result.channel} step of {result.step * scale:+.3g} {unit} (JSBSim closed loop)")
     say(f"  rise time      {d['rise_time_s']:7.2f} s")
     say(f"  settling time  {d['settling_time_s']:7.2f} s   (bound {d['settle_bound_s']:.0f} s)")
     say(f"  overshoot      {d['overshoot_pct']:7.1f} %   (bound {d['overshoot_bound_pct']:.0f} %)")
     say(f"  steady error   {d['steady_state_error_pct']:7.2f} % of the step")
     say(f"  at a limit     {', '.join(d['actuators_at_limit']) or 'none'}")
-    say(f"  {'ok' if d['ok'] else 'OUT OF BOUNDS'}" + (f"; plot: {args.plot}" if args.plot else ""))
-    return 0
+    say(f"  {'ok' if d['ok'] else 'OUT OF BOUNDS'}" + (f"; plot: {plot}" if plot else ""))

@@ -89,7 +89,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     from skysurf.planning.bench.figure import plot_paths
     from skysurf.planning.bench.instances import make_instance
     from skysurf.planning.bench.metrics import summarise
-    from skysurf.planning.bench.ompl_planners import ANYTIME
+    from skysurf.planning.bench.planners import anytime_planners
     from skysurf.planning.bench.runner import run_instance
     from skysurf.planning.bench.table import atomic_write, markdown_table, write_csv
     from skysurf.planning.bench.verdict import acceptance
@@ -125,7 +125,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     if bar is not None:
         bar.close()
     wall_s = time.perf_counter() - started
-    summary = summarise(results, cfg.planners, ANYTIME)
+    summary = summarise(results, cfg.planners, anytime_planners())
     write_csv(out / "results.csv", [r.row() for r in results])
     write_csv(out / "table.csv", [s.row() for s in summary])
     atomic_write(out / "table.md", markdown_table(summary, cfg, cfg.instances, results))
