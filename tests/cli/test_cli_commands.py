@@ -30,7 +30,9 @@ def test_run_report_replay(tmp_path):
     r = cli("replay", str(run), "--format", "kml")
     assert r.returncode == 0, r.stderr
     ET.parse(run / "tracks.kml")
-    r = cli("report", str(run))
+    r = cli("report", str(run))  # run --report wrote it: refused without --force
+    assert r.returncode == 2 and "--force" in r.stderr
+    r = cli("report", str(run), "--force")
     assert r.returncode == 0 and "report.md" in r.stdout
 
 
@@ -50,7 +52,7 @@ def test_campaign_and_resume(tmp_path):
         "--strategies",
         "non-cooperative",
         "--seeds",
-        "2",
+        "1-2",
         "--duration-h",
         "0.02",
         "--out",

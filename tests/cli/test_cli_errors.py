@@ -56,7 +56,7 @@ def test_missing_airframe_folder(tmp_path):
 
 
 def test_run_prints_a_table_and_no_jsbsim_text():
-    r = run_cli("demo", "--duration-s", "120")
+    r = run_cli("demo", "--duration-h", "0.034")
     assert r.returncode == 0, r.stderr
     assert "JSBSim Flight Dynamics" not in r.stdout and "startup" not in r.stdout
     assert "alt_m" in r.stdout and "lift_mps" in r.stdout
@@ -75,7 +75,7 @@ def test_demo_glides_to_the_thermal_circles_and_climbs():
 
 def test_renamed_airframe_copy_flies_through_the_cli(airframe_copy):
     folder = airframe_copy("mycopy2400")
-    r = run_cli("demo", "--aircraft", str(folder), "--duration-s", "60")
+    r = run_cli("demo", "--aircraft", str(folder), "--duration-h", "0.017")
     assert r.returncode == 0, r.stderr
     assert "glide" in r.stdout
 

@@ -17,7 +17,7 @@ import pandas as pd
 import pytest
 
 from skysurf.cli.campaign import campaign_cli
-from skysurf.errors import InputError
+from skysurf.errors import InputError, SkysurfError
 from skysurf.experiments import (
     CampaignSpec,
     parse_fleet,
@@ -369,7 +369,7 @@ def _args(**kw) -> argparse.Namespace:
         "scenario": str(QUICK),
         "gliders": "1-2",
         "strategies": ",".join(STRATEGIES),
-        "seeds": 2,
+        "seeds": "1-2",
         "duration_h": 0.02,
         "out": None,
         "executor": "process",
@@ -388,7 +388,7 @@ def test_campaign_cli_prints_a_summary(campaign, tmp_path, capsys):
     assert "non-cooperative" in text and "zero-knowledge" in text and "F1" in text
     with pytest.raises(InputError, match="--gliders"):
         campaign_cli(_args(out=str(out), gliders="3-1"))
-    with pytest.raises(InputError, match="--strategies"):
+    with pytest.raises(SkysurfError, match="--strategies: unknown strategy 'bogus'"):
         campaign_cli(_args(out=str(out), strategies="bogus"))
 
 
@@ -428,7 +428,7 @@ def test_a_killed_campaign_stops_its_workers(tmp_path, how):
     psutil = pytest.importorskip("psutil")  # comes with the dask extra, which CI installs
     out = tmp_path / "killed"
     args = ["campaign", str(QUICK), "--gliders", "2", "--strategies", "non-cooperative"]
-    args += ["--seeds", "2", "--duration-h", "6", "--workers", "2", "--out", str(out), "--quiet"]
+    args += ["--seeds", "1-2", "--duration-h", "6", "--workers", "2", "--out", str(out), "--quiet"]
     proc = subprocess.Popen(
         [sys.executable, "-m", "skysurf", *args],
         stdout=subprocess.DEVNULL,

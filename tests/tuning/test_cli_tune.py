@@ -46,10 +46,10 @@ def test_tune_writes_its_folder(tmp_path):
 
 
 def test_cli_channels_are_the_autopilot_channels():
-    from skysurf.cli import tune as cli_tune
+    from skysurf.cli import names
     from skysurf.tuning.space import CHANNELS
 
-    assert cli_tune.CHANNELS == CHANNELS
+    assert names.channels().names() == CHANNELS
 
 
 def test_bad_budget_is_one_line(tmp_path):
