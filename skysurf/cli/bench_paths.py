@@ -9,7 +9,6 @@ import sys
 from pathlib import Path
 from typing import Any
 
-from skysurf.cli import names
 from skysurf.cli import options as opt
 from skysurf.cli._common import say, say_json
 
@@ -24,7 +23,12 @@ def register(subparsers: Any) -> None:
     p.add_argument("scenario", help="scenario TOML file with a [bench_paths] section")
     p.add_argument("--instances", type=int, default=None, help="number of seeded instances")
     opt.add_seed(p, help="benchmark seed")
-    p.add_argument("--planners", default=None, metavar="LIST", help="planners, e.g. HwH,RRTstar")
+    p.add_argument(
+        "--planners",
+        default=None,
+        metavar="LIST",
+        help="registered planners, e.g. HwH,RRTstar (default: the section's, else all)",
+    )
     opt.add_out(p)
     opt.add_force(p)
     opt.add_quiet(p)
@@ -62,9 +66,9 @@ def cmd(args: argparse.Namespace) -> int:
     from skysurf.experiments.bench_paths import load_bench_config, run_bench_paths
     from skysurf.sim.run import free_run_dir
 
-    planners = None
+    planners = None  # checked against the planner registry with the rest of the section
     if args.planners is not None:
-        planners = names.check_list(names.planners(), args.planners, "--planners")
+        planners = tuple(n.strip() for n in args.planners.split(","))
     cfg = load_bench_config(
         args.scenario, instances=args.instances, seed=args.seed, planners=planners
     )

@@ -113,7 +113,7 @@ def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path):
 )
 def test_unknown_names_list_the_registered_ones(args, kind, known):
     line = one_error_line(cli(*args), f"unknown {kind} 'bogus'", "registered:", known)
-    assert "--" in line  # names the option
+    assert "--" in line or "bench_paths.planners" in line  # names the option or the key
 
 
 def test_the_channels_are_one_list_for_tune_and_step_response():
