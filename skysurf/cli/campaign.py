@@ -4,10 +4,14 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from skysurf.cli import names
 from skysurf.cli import options as opt
 from skysurf.cli._common import say, say_json
-from skysurf.experiments.campaign import EXECUTORS, CampaignSpec, run_campaign
+from skysurf.experiments.campaign import (
+    EXECUTORS,
+    CampaignSpec,
+    parse_strategies,
+    run_campaign,
+)
 
 _SOURCE = opt.WHERE
 DEFAULT_FLEET = "2-6"
@@ -44,12 +48,10 @@ def _spec(args) -> CampaignSpec:
     scenario_path = Path(args.scenario)
     scenario = load_scenario(scenario_path)
     fleet = opt.int_list(getattr(args, "gliders", None) or DEFAULT_FLEET, "--gliders", minimum=1)
-    strategies = names.check_list(
-        names.strategies(),
-        getattr(args, "strategies", None) or DEFAULT_STRATEGIES,
-        "--strategies",
-        all_=names.campaign_strategies(),
-    )
+    try:
+        strategies = parse_strategies(getattr(args, "strategies", None) or DEFAULT_STRATEGIES)
+    except ValueError as exc:
+        raise InputError(_SOURCE, str(exc).split(": ", 1)[-1], key="--strategies") from None
     seeds = opt.seed_list(args, DEFAULT_SEEDS)
     # every fleet size must make a valid scenario (e.g. 1..6 gliders) before anything flies
     for n in fleet:

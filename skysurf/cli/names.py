@@ -1,10 +1,9 @@
-"""The names the command line accepts for each extension point, from one place per kind.
+"""The names the command line accepts, from one place per kind: the registries.
 
 Each function returns the registry of its kind (a :class:`skysurf.registry.Registry`), so an
-unknown name ends in one line listing the registered names (exit 2). Where an extension
-point has no registry yet, the names are read from the module that owns them today and put
-in a registry here: the function body is the one place to switch when the registry lands.
-Everything is imported on first use.
+unknown name ends in one line listing the registered names (exit 2). The autopilot's
+channels are not an extension point: their fixed list is put in a registry here, so that
+they answer the same way. Everything is imported on first use.
 """
 
 from __future__ import annotations
@@ -26,12 +25,10 @@ def _of_names(kind: str, names, aliases: dict[str, str] | None = None) -> Regist
     return reg
 
 
-@cache
 def strategies() -> Registry:
-    """Strategies: the scenario schema's names until the strategy registry lands."""
-    from skysurf.config.scenario import _STRATEGY_ALIASES, STRATEGIES
+    from skysurf.cooperation.strategies import STRATEGIES
 
-    return _of_names("strategy", STRATEGIES, _STRATEGY_ALIASES)
+    return STRATEGIES
 
 
 def campaign_strategies() -> tuple[str, ...]:
@@ -70,18 +67,3 @@ def channels() -> Registry:
 def check(registry: Registry, name: str, option: str) -> str:
     """`name` as the registry spells it; UnknownNameError naming the option otherwise."""
     return registry.canonical(name, where=f"{WHERE}: {option}")
-
-
-def check_list(registry: Registry, text: str, option: str, all_: tuple[str, ...] = ()) -> tuple:
-    """Names from "A,B" ("all" stands for `all_` when given); repeats dropped, order kept."""
-    from skysurf.errors import InputError
-
-    out: list[str] = []
-    for item in (p.strip() for p in text.split(",")):
-        if not item:
-            raise InputError(WHERE, f"empty item in {text!r} (expected 'A,B')", key=option)
-        for name in all_ if (item == "all" and all_) else (item,):
-            name = check(registry, name, option)
-            if name not in out:
-                out.append(name)
-    return tuple(out)
