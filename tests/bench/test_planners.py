@@ -124,7 +124,7 @@ def _one_line(*args: str) -> str:
 
 
 def test_unknown_planner_in_the_section_names_the_key_and_the_planners(tmp_path):
-    from skysurf.cli.bench_paths import load_bench_config
+    from skysurf.experiments.bench_paths import load_bench_config
 
     with pytest.raises(InputError) as e:
         load_bench_config(_scenario(tmp_path, '[bench_paths]\nplanners = ["RRT", "A*"]\n'))

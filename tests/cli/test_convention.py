@@ -15,6 +15,7 @@ from skysurf.config.loader import bundled_scenarios_dir
 from skysurf.errors import InputError
 
 QUICK = str(bundled_scenarios_dir() / "quick.toml")
+BENCH = str(bundled_scenarios_dir() / "bench_paths.toml")
 
 
 def cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
@@ -105,7 +106,7 @@ def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path):
         (("run", QUICK, "--strategy", "bogus"), "strategy", "zero-knowledge"),
         (("campaign", QUICK, "--strategies", "oracle,bogus"), "strategy", "zero-knowledge"),
         (("validate", QUICK, "--thermal-model", "bogus"), "thermal model", "gedeon"),
-        (("bench-paths", QUICK, "--planners", "HwH,bogus"), "planner", "RRTstar"),
+        (("bench-paths", BENCH, "--planners", "HwH,bogus"), "planner", "RRTstar"),
         (("tune", "--method", "bogus"), "tuning method", "dlnt"),
         (("tune", "--channel", "bogus"), "channel", "yaw"),
         (("step-response", "--channel", "bogus"), "channel", "yaw"),
@@ -144,7 +145,7 @@ def full(tmp_path):
         ("run", QUICK),
         ("campaign", QUICK, "--gliders", "1", "--strategies", "oracle"),
         ("tune", "--budget", "1"),
-        ("bench-paths", str(bundled_scenarios_dir() / "bench_paths.toml")),
+        ("bench-paths", BENCH),
     ],
 )
 def test_an_output_that_is_not_empty_is_refused_without_force(args, full):

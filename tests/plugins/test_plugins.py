@@ -71,7 +71,7 @@ def _fly(cmd: list, env: dict, tmp_path: Path, name: str) -> None:
     assert summary["F2"] > 0.0
     camp = tmp_path / "campaign"
     args = ["campaign", QUICK, "--strategies", f"{name},non-cooperative", "--gliders", "1"]
-    args += ["--seeds", "1", "--duration-h", "0.03", "--workers", "2", "--out", camp]
+    args += ["--seed", "1", "--duration-h", "0.03", "--workers", "2", "--out", camp]
     r = _run([*cmd, *args, "--quiet"], env, tmp_path)
     assert r.returncode == 0, r.stderr
     runs = pd.read_parquet(camp / "runs.parquet")
