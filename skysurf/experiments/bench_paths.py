@@ -96,18 +96,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     from skysurf.world.nofly import random_irregular_zones
 
     out.mkdir(parents=True, exist_ok=True)
-    bar = None
-    if show_progress:
-        from tqdm import tqdm
-
-        bar = tqdm(
-            total=cfg.instances * len(cfg.planners),
-            unit="plan",
-            desc="bench-paths",
-            file=sys.stderr,
-            leave=False,
-            mininterval=0.5,
-        )
+    bar = _progress_bar(cfg.instances * len(cfg.planners)) if show_progress else None
     results = []
     fig_index = min(cfg.figure_instance, cfg.instances - 1)
     fig_paths = None
@@ -144,6 +133,14 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     }
     atomic_write(out / "summary.json", json.dumps(_no_nan(doc), indent=2, allow_nan=False))
     return doc
+
+
+def _progress_bar(total: int):
+    from tqdm import tqdm
+
+    return tqdm(
+        total=total, unit="plan", desc="bench-paths", file=sys.stderr, leave=False, mininterval=0.5
+    )
 
 
 def _no_nan(v: Any) -> Any:
