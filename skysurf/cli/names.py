@@ -45,7 +45,7 @@ def thermal_models() -> Registry:
 
 
 def planners() -> Registry:
-    from skysurf.planning.bench.planners import PLANNERS
+    from skysurf.bench.planners import PLANNERS
 
     return PLANNERS
 

@@ -5,7 +5,7 @@ Outputs in the folder: ``results.csv`` (one row per planner, instance and glider
 ``table.csv`` and ``table.md`` (the summary, like the paper's Table tab_path), ``paths.png``
 (one instance) and ``summary.json``; every file is written atomically. The scenario is a
 regular skysurf scenario with a `[bench_paths]` section
-(:class:`skysurf.planning.bench.config.BenchPathsConfig`). Until the main scenario schema
+(:class:`skysurf.bench.config.BenchPathsConfig`). Until the main scenario schema
 knows that section, it is taken out of the TOML here and validated on its own; the rest must
 be a valid scenario. This module sits above planning (it hands the benchmark the world's zone
 generator), which never imports the world.
@@ -52,8 +52,8 @@ def _pydantic_key_message(exc: ValidationError) -> tuple[str, str]:
 
 def load_bench_config(path: str | Path, **overrides: Any):
     """The `[bench_paths]` section of a scenario file, validated (InputError on any problem)."""
+    from skysurf.bench.config import BenchPathsConfig
     from skysurf.config.loader import parse_scenario
-    from skysurf.planning.bench.config import BenchPathsConfig
 
     p = Path(path)
     if not p.is_file():
@@ -85,14 +85,14 @@ def load_bench_config(path: str | Path, **overrides: Any):
 
 def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any]:
     """Run the benchmark and write its outputs into ``out``; returns the summary dict
-    (with the verdict of HwH against RRT*, :func:`skysurf.planning.bench.verdict.acceptance`)."""
-    from skysurf.planning.bench.figure import plot_paths
-    from skysurf.planning.bench.instances import make_instance
-    from skysurf.planning.bench.metrics import summarise
-    from skysurf.planning.bench.planners import anytime_planners
-    from skysurf.planning.bench.runner import run_instance
-    from skysurf.planning.bench.table import atomic_write, markdown_table, write_csv
-    from skysurf.planning.bench.verdict import acceptance
+    (with the verdict of HwH against RRT*, :func:`skysurf.bench.verdict.acceptance`)."""
+    from skysurf.bench.figure import plot_paths
+    from skysurf.bench.instances import make_instance
+    from skysurf.bench.metrics import summarise
+    from skysurf.bench.planners import anytime_planners
+    from skysurf.bench.runner import run_instance
+    from skysurf.bench.table import atomic_write, markdown_table, write_csv
+    from skysurf.bench.verdict import acceptance
     from skysurf.world.nofly import random_irregular_zones
 
     out.mkdir(parents=True, exist_ok=True)

@@ -36,7 +36,7 @@ def tune_to_folder(
     channel: str, method: str, budget: int, seed: int, airframe: Airframe, out_dir: Path
 ) -> TuningSession:
     """Tune `channel` with `method` and write the session's folder (created if missing)."""
-    from skysurf.sim.recorder import write_json, write_parquet
+    from skysurf.atomic import write_atomic, write_json
     from skysurf.tuning.gains_io import write_gains
     from skysurf.tuning.plots import plot_before_after
     from skysurf.tuning.problem import TuningProblem
@@ -59,7 +59,7 @@ def tune_to_folder(
         "steps_ok": result.steps_ok,
     }
     write_gains(out_dir / "gains.toml", result.best_gains, provenance)
-    write_parquet(out_dir / "history.parquet", result.to_pandas())
+    write_atomic(out_dir / "history.parquet", result.to_pandas())
     plot_before_after(
         HELD_OUT,
         before,
