@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from skysurf.agent.config import PilotConfig
 from skysurf.agent.messages import FootprintMessage, LiftMessage, TargetMessage
 from skysurf.cooperation.strategies import MessageKind, Strategy
 from skysurf.interfaces.state import SensedState
@@ -41,6 +42,18 @@ class MissionMemory:
         self.target_times: dict[int, tuple[float, float]] = {}  # first sighting, last update
         self._lift_out: list[int] = []  # lift feature ids to share at the next decision tick
         self._mission_out: list[MissionMessage] = []
+
+    @classmethod
+    def from_config(cls, cfg: PilotConfig, bounds: tuple[float, float, float, float]):
+        """The memory a pilot of this configuration keeps over the region's bounds."""
+        return cls(
+            cfg.strategy,
+            bounds,
+            grid_cell_m=cfg.grid_cell_m,
+            c_max_s=cfg.c_max_s,
+            tau_t_s=cfg.tau_t_s,
+            delta_t_s=cfg.delta_t_s,
+        )
 
     # ---- lift ----------------------------------------------------------------------
     def record_lift(self, x_m: float, y_m: float, t_s: float) -> None:

@@ -49,7 +49,6 @@ from skysurf.interfaces.state import SensedState
 from skysurf.interfaces.traffic import Track
 from skysurf.maps.grids import MissionMap
 from skysurf.maps.lift import LiftMap
-from skysurf.planning.coverage import swath_width_m
 from skysurf.planning.hwh import Hop
 
 __all__ = ["HEADING_STATES", "TASK_CYCLE", "Command", "Pilot", "PilotConfig"]
@@ -105,26 +104,14 @@ class Pilot:
         self.energy = EnergySensor(
             polar, cfg.guidance_hz, cfg.lift_threshold_mps, cfg.lift_window_s
         )
-        self.memory = MissionMemory(
-            cfg.strategy,
-            region.bounds,
-            grid_cell_m=cfg.grid_cell_m,
-            c_max_s=cfg.c_max_s,
-            tau_t_s=cfg.tau_t_s,
-            delta_t_s=cfg.delta_t_s,
-        )
+        self.memory = MissionMemory.from_config(cfg, region.bounds)
         self.zones = Zones(cfg.no_fly, cfg.zone_margin_m) if cfg.no_fly else None
-        self.tasking = Tasking(
+        self.tasking = Tasking.from_config(
             glider_id,
-            cfg.strategy,
+            cfg,
             region,
             self.memory.grid,
             rng,
-            swath_m=swath_width_m(cfg.thresholds.z_min_m, cfg.camera_fov_deg),
-            sweep_rule=cfg.sweep_rule,
-            explore_points=cfg.explore_points,
-            q_u_m=cfg.q_u_m,
-            waypoint_inset_m=cfg.waypoint_inset_m,
             area=area,
             task_offset=task_offset,
             sweep_direction=sweep_direction,

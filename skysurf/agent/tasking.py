@@ -18,6 +18,7 @@ from shapely.geometry import Point as _point
 from shapely.geometry import Polygon
 from shapely.ops import nearest_points
 
+from skysurf.agent.config import PilotConfig
 from skysurf.agent.states import SoarState, Task
 from skysurf.cooperation.patterns import Pattern
 from skysurf.cooperation.strategies import RouteRequest, Strategy
@@ -28,6 +29,7 @@ from skysurf.planning.coverage import (
     SweepRule,
     expand_sweep_waypoints,
     exploration_waypoints,
+    swath_width_m,
     sweep_edge_angle,
     sweep_waypoints,
 )
@@ -83,6 +85,32 @@ class Tasking:
             self.sweep_angle_offset_rad = math.radians(pattern.angle_offset_deg)
             self.pattern = pattern
         self.sub_mission_done = False
+
+    @classmethod
+    def from_config(
+        cls,
+        glider_id: int,
+        cfg: PilotConfig,
+        region: Polygon,
+        grid: Grid,
+        rng: np.random.Generator,
+        **kwargs,
+    ) -> Tasking:
+        """The tasking of a pilot of this configuration (`kwargs`: area, task offset, sweep
+        direction, first pattern, keep-out)."""
+        return cls(
+            glider_id,
+            cfg.strategy,
+            region,
+            grid,
+            rng,
+            swath_m=swath_width_m(cfg.thresholds.z_min_m, cfg.camera_fov_deg),
+            sweep_rule=cfg.sweep_rule,
+            explore_points=cfg.explore_points,
+            q_u_m=cfg.q_u_m,
+            waypoint_inset_m=cfg.waypoint_inset_m,
+            **kwargs,
+        )
 
     def navigation_state(self) -> SoarState:
         """The navigation state that flies the current task."""
