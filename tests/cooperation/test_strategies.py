@@ -137,6 +137,18 @@ def test_register_strategy_checks_orders_and_refuses_taken_names():
         assert register_strategy(mine) is mine
         assert STRATEGIES.names()[-1] == "test-registered"
         assert "test-registered" in campaign_strategies()
+        # the report's colour and the tables' order come from the registry
+        from skysurf.analysis.campaign_report import strategy_colour
+        from skysurf.experiments.tables import strategy_order
+
+        assert strategy_colour("test-registered") == "#123456"
+        assert strategy_colour("proposed-rho0") == STRATEGIES["proposed-rho0"].colour
+        assert strategy_order(["x", "test-registered", "oracle", "proposed-rho1"]) == [
+            "proposed-rho1",
+            "oracle",
+            "test-registered",
+            "x",
+        ]
         with pytest.raises(RegistrationError, match="registered already"):
             register_strategy(mine)
         with pytest.raises(RegistrationError, match="fails its check"):
