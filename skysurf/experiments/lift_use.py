@@ -15,9 +15,9 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from skysurf.interfaces.states import SOARING
 from skysurf.experiments.markdown import fmt, titled
 from skysurf.experiments.tables import strategy_order
+from skysurf.interfaces.states import SOARING
 from skysurf.runfolder import RunFolder, names
 
 
