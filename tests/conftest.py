@@ -1,14 +1,172 @@
-"""Shared fixtures: the bundled airframe folder and helpers to copy and alter it."""
+"""Shared fixtures, and the test tiers.
+
+Every test is in exactly one tier (markers registered in pyproject.toml):
+
+- ``unit``: no JSBSim; the whole tier runs in well under a minute (``pytest -m unit``);
+- ``flight``: closed-loop JSBSim (a mission, an autopilot episode, a ``skysurf`` command that
+  flies), seconds to a minute each;
+- ``campaign``: several runs (campaigns, benchmarks over seeds).
+
+An explicit ``@pytest.mark.flight`` (or campaign, or unit) on a test or module wins;
+otherwise the tables below place it by path and name, and what is left is ``unit``. The
+tier is checked, not trusted: a ``unit`` test that builds a JSBSim FDM in this process fails
+with a message saying to mark it ``flight`` (a test that starts a flying ``skysurf`` command
+in a subprocess is placed by the tables). ``pytest -q`` runs every tier.
+"""
 
 from __future__ import annotations
 
+import fnmatch
+import resource
 import shutil
+import time
 from pathlib import Path
 
 import pytest
 
 REPO = Path(__file__).resolve().parents[1]
 AIRCRAFT = REPO / "aircraft" / "phoenix2400"
+
+TIERS = ("unit", "flight", "campaign")
+
+# Where a test's tier comes from when it carries no tier marker, first match wins:
+# - a fixture that flies, by the module that defines it (the module's tests that use it);
+# - a pattern over node ids (parameters stripped) for tests that fly in their own body;
+# - else ``unit``. Measured with `pytest --durations=0`.
+CAMPAIGN_FIXTURES = {
+    "tests/experiments/test_campaign.py": {"campaign"},
+    "tests/experiments/test_campaign_vs_paper.py": {"campaign"},
+}
+FLIGHT_FIXTURES = {
+    "tests/analysis/test_replay.py": {"sample_sources"},
+    "tests/analysis/test_report.py": {"pristine"},
+    "tests/autopilot/test_polar.py": {"polar"},
+    "tests/tuning/test_dlnt.py": {"twice"},
+}
+CAMPAIGN = (
+    "tests/experiments/test_campaign.py::test_a_failing_run*",
+    "tests/experiments/test_campaign.py::test_a_killed_campaign*",
+    "tests/experiments/test_oracle_bound.py::*",
+    "tests/cli/test_cli_commands.py::test_campaign_and_resume",
+    "tests/planning/test_bench_paths.py::test_tiny_benchmark_through_the_cli",
+    "tests/plugins/test_plugins.py::test_*_flies",
+)
+FLIGHT = (
+    "tests/autopilot/test_climbs.py::*",
+    "tests/autopilot/test_steps.py::*",
+    "tests/autopilot/test_polar.py::test_deep_stall*",
+    "tests/fdm/test_flight.py::*",
+    "tests/fdm/test_airframe.py::test_loads_from*",
+    "tests/fdm/test_airframe.py::test_motor_voltage*",
+    "tests/sim/*",
+    "tests/tuning/test_baselines.py::*",
+    "tests/tuning/test_periodic.py::*",
+    "tests/tuning/test_problem.py::*",
+    "tests/tuning/test_cli_tune.py::test_tune_writes_its_folder",
+    "tests/tuning/test_dlnt.py::test_same_seed_same_result*",
+    "tests/cli/test_cli_commands.py::test_run_report_replay",
+    "tests/cli/test_cli_errors.py::test_run_prints*",
+    "tests/cli/test_cli_errors.py::test_demo*",
+    "tests/cli/test_cli_errors.py::test_renamed_airframe*",
+    "tests/cli/test_cli_errors.py::test_heavier_copy*",
+    "tests/cli/test_installed_run.py::*",
+    "tests/planning/test_bench_paths.py::test_ompl*",
+)
+
+
+def tier_of(item: pytest.Item) -> str:
+    """The tier of a test: its explicit marker, else a flying fixture it uses, else the first
+    table pattern it matches, else unit."""
+    explicit = {m.name for m in item.iter_markers() if m.name in TIERS}
+    if len(explicit) > 1:
+        raise pytest.UsageError(f"{item.nodeid}: in more than one tier {sorted(explicit)}")
+    if explicit:
+        return explicit.pop()
+    node = item.nodeid.split("[", 1)[0]
+    module = node.split("::", 1)[0]
+    used = set(getattr(item, "fixturenames", ()))
+    for tier, flying in (("campaign", CAMPAIGN_FIXTURES), ("flight", FLIGHT_FIXTURES)):
+        if used & flying.get(module, set()):
+            return tier
+    for tier, patterns in (("campaign", CAMPAIGN), ("flight", FLIGHT)):
+        if any(fnmatch.fnmatchcase(node, p) for p in patterns):
+            return tier
+    return "unit"
+
+
+def pytest_collection_modifyitems(config, items):
+    for item in items:
+        tier = tier_of(item)
+        item.stash[_TIER] = tier
+        if not item.get_closest_marker(tier):
+            item.add_marker(tier)
+
+
+# ---- the check that a unit test flies nothing -----------------------------------------------
+
+_TIER = pytest.StashKey[str]()
+_START = pytest.StashKey[tuple]()
+_FDMS = [0]  # JSBSim FDMs built in this process so far
+_SLOW_UNIT_S = 1.0  # CPU seconds (this process and its subprocesses), whatever the load
+_slow_units: list[tuple[float, str]] = []
+
+
+def _cpu_s() -> float:
+    """CPU time so far of this process and of the subprocesses it waited for."""
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + kids.ru_utime + kids.ru_stime
+
+
+def _count_fdms() -> None:
+    """Wrap jsbsim.FGFDMExec (only skysurf/fdm builds one) to count the FDMs built."""
+    import jsbsim
+
+    real = jsbsim.FGFDMExec
+
+    def counted(*args, **kwargs):
+        _FDMS[0] += 1
+        return real(*args, **kwargs)
+
+    jsbsim.FGFDMExec = counted
+
+
+def pytest_configure(config):
+    _count_fdms()
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_setup(item):
+    item.stash[_START] = (_FDMS[0], _cpu_s())
+    return (yield)
+
+
+@pytest.hookimpl(wrapper=True)
+def pytest_runtest_call(item):
+    result = yield
+    if item.stash.get(_TIER, "unit") != "unit":
+        return result
+    fdms0, t0 = item.stash[_START]
+    built = _FDMS[0] - fdms0
+    if built:
+        pytest.fail(
+            f"a unit test built {built} JSBSim FDM(s): mark it @pytest.mark.flight (or"
+            " campaign for several runs), or add it to FLIGHT in tests/conftest.py",
+            pytrace=False,
+        )
+    cpu_s = _cpu_s() - t0
+    if cpu_s > _SLOW_UNIT_S:
+        _slow_units.append((cpu_s, item.nodeid))
+    return result
+
+
+def pytest_terminal_summary(terminalreporter):
+    if _slow_units:
+        terminalreporter.section(f"unit tests using more than {_SLOW_UNIT_S:g} s of CPU")
+        for cpu_s, node in sorted(_slow_units, reverse=True):
+            terminalreporter.write_line(f"{cpu_s:6.1f} s  {node}")
+
+
+# ---- fixtures -------------------------------------------------------------------------------
 
 
 @pytest.fixture
