@@ -75,7 +75,7 @@ def cmd(args: argparse.Namespace) -> int:
 
         report = write_report(out)
     if args.json:
-        doc = {"run_dir": str(out), "summary": result.summary}
+        doc = {"run_dir": str(out), "summary": result.summary.to_dict()}
         say_json({**doc, "report": str(report)} if report else doc)
         return 0
     say(summary_table(result.summary))
