@@ -1,0 +1,35 @@
+"""The README and docs/ speak for the repository: links resolve inside it, no commit hashes
+in the README, and the README's first code block is the two set-up commands."""
+
+from __future__ import annotations
+
+import re
+from pathlib import Path
+
+import pytest
+
+REPO = Path(__file__).resolve().parents[1]
+PAGES = [REPO / "README.md", *sorted((REPO / "docs").glob("*.md"))]
+LINK = re.compile(r"\]\(([^)#\s]+)(#[^)]*)?\)")
+
+
+@pytest.mark.parametrize("page", PAGES, ids=lambda p: p.name)
+def test_every_relative_link_resolves_inside_the_repository(page):
+    for target, _ in LINK.findall(page.read_text(encoding="utf-8")):
+        if re.match(r"[a-z]+://", target):
+            continue
+        path = (page.parent / target).resolve()
+        assert path.is_relative_to(REPO), f"{page.name} links outside the repository: {target}"
+        assert path.exists(), f"{page.name} links to a missing file: {target}"
+
+
+def test_the_readme_has_no_commit_hash_and_starts_with_the_two_commands():
+    text = (REPO / "README.md").read_text(encoding="utf-8")
+    hashes = [w for w in re.findall(r"\b[0-9a-f]{7,40}\b", text) if re.search(r"[a-f]", w)]
+    assert hashes == [], hashes
+    first = text.split("```bash\n", 1)[1].split("```", 1)[0].splitlines()
+    assert first == [
+        "pip install . && skysurf run",
+        'pip install ".[test,dask,remo]" && pip install --no-deps ddmtolab==1.0.10'
+        " && python -m pytest -q",
+    ]
