@@ -1,5 +1,6 @@
 """The README and docs/ speak for the repository: links resolve inside it, no commit hashes
-in the README, and the README's first code block is the two set-up commands."""
+in the README, the README's first code block is the two set-up commands, and no file of the
+repository points at notes or paths outside it."""
 
 from __future__ import annotations
 
@@ -33,3 +34,32 @@ def test_the_readme_has_no_commit_hash_and_starts_with_the_two_commands():
         'pip install ".[test,dask,remo]" && pip install --no-deps ddmtolab==1.0.10'
         " && python -m pytest -q",
     ]
+
+
+OUTSIDE = ("paper-notes", "DESIGN.md", "../shared", "/work/")
+TEXT = {".py", ".md", ".toml", ".xml", ".cfg", ".txt", ".yml", ".yaml"}
+SKIP = {"runs", "build", "dist", "node_modules"}
+
+
+def _text_files():
+    for path in sorted(REPO.rglob("*")):
+        rel = path.relative_to(REPO)
+        if (
+            path.is_file()
+            and path.suffix in TEXT
+            and not any(
+                part.startswith(".") or part in SKIP or part.endswith(".egg-info")
+                for part in rel.parts[:-1]
+            )
+        ):
+            yield rel, path
+
+
+def test_no_file_refers_to_notes_or_paths_outside_the_repository():
+    hits = []
+    for rel, path in _text_files():
+        if rel == Path("tests/test_docs.py"):
+            continue
+        text = path.read_text(encoding="utf-8", errors="replace")
+        hits += [f"{rel}: {word}" for word in OUTSIDE if word in text]
+    assert hits == [], hits

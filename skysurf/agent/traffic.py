@@ -3,7 +3,7 @@
 Every glider broadcasts a :class:`Track` once per decision tick (position, velocity,
 turn rate, whether it circles and since when), heard within radio range like every message.
 Two rules keep gliders that share one thermal at least R_safe apart in 3-D (paper
-assumption 4, paper-notes section 3: "stacked vertically rather than circling 30 m apart"):
+assumption 4: "stacked vertically rather than circling 30 m apart"):
 
 - :func:`crowded`: a glider does not start circling where another already circles within
   the stacking band (``|dz| < R_safe + entry margin``): no room to stack, lift rejected;
@@ -24,7 +24,7 @@ from skysurf.interfaces.traffic import Track
 
 @dataclass(frozen=True)
 class StackingRules:
-    """Distances of the stacking rules (defaults: R_safe 30 m, paper-notes section 3)."""
+    """Distances of the stacking rules (defaults: R_safe 30 m)."""
 
     r_safe_m: float = 30.0
     same_thermal_m: float = 150.0  # circling gliders closer than this share a thermal

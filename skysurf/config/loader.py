@@ -34,7 +34,7 @@ __all__ = [
 ]
 
 DEFAULT_SCENARIO_FILE = "paper.toml"
-"""The bundled default is this file flown for 1 h with 4 gliders (DESIGN.md)."""
+"""The bundled default is this file flown for 1 h with 4 gliders."""
 OVERRIDE_SOURCE = "command line"
 """What an InputError names as its 'file' when an override is rejected."""
 

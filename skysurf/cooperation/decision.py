@@ -1,4 +1,4 @@
-"""Decision-making policy (the paper's Sec. 4.2), as read in paper-notes.md section 3.
+"""Decision-making policy (the paper's Sec. 4.2), as skysurf reads it.
 
 A decision matrix has one row per action (available or predicted: continue, go to a mapped
 lift, explore a cell, take over a sub-area, start the motor, ...) and one column per criterion

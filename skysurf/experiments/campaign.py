@@ -9,7 +9,7 @@ scheduler address or to a ``LocalCluster`` on loopback.
 Layout of a campaign folder::
 
     campaign.json            the spec (and the scenario's fingerprint, checked on resume)
-    runs/<run_id>/           one run folder each (DESIGN.md); summary.json marks it finished
+    runs/<run_id>/           one run folder each (skysurf.runfolder); summary.json marks it finished
     runs.parquet             one row per finished run (also failed ones, status "error")
     gliders.parquet          one row per glider per finished run
     tables/                  the paper's tables as CSV and Markdown (skysurf.experiments.tables)

@@ -40,5 +40,5 @@ def turn_radius_m(tas_mps: float, bank_rad: float) -> float:
 
 
 def circling_radius_m(thermal_radius_m: float, tas_mps: float, bank_max_rad: float) -> float:
-    """R_cmd: about 0.3 r_w, never below the turn radius at the bank limit (paper-notes 3)."""
+    """R_cmd: about 0.3 r_w, never below the turn radius at the bank limit."""
     return max(0.3 * thermal_radius_m, turn_radius_m(tas_mps, bank_max_rad))

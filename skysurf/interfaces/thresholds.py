@@ -15,7 +15,7 @@ __all__ = ["Thresholds"]
 @dataclass(frozen=True)
 class Thresholds:
     """Alg. 1's thresholds (SI), from the scenario's [soaring] section; the defaults are the
-    paper's values or those the reading notes settle on (paper-notes sec. 1 and 3)."""
+    paper's values or skysurf's where the paper is silent (docs/design.md)."""
 
     z_min_m: float = 200.0
     z_m: float = 400.0

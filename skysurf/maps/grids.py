@@ -3,7 +3,7 @@
 The paper (Alg. 1 and 2, Sec. 4.3) keeps a grid-based M_lift_prob, a feature-based M_mission and
 builds from them a priority map M_priority, from which the exploration sub-mission draws "a set
 of the most promising and distinct waypoints" with a roulette wheel. The paper gives no formulas;
-skysurf's reading (paper-notes sec. 3): 200 m cells; lift probability from a decayed count of
+skysurf's reading: 200 m cells; lift probability from a decayed count of
 lift encounters with a small prior; target likelihood likewise from decayed detections; idleness
 is the time since a cell's centre was last inside the camera footprint; the priority is a
 weighted sum of the three layers, each normalised to [0, 1].

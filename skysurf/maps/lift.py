@@ -31,7 +31,7 @@ __all__ = [
 ]
 
 DEFAULT_C_MAX_S = 600.0
-"""c_max, the lift-map decay horizon (paper-notes sec. 3: 10 min)."""
+"""c_max, the lift-map decay horizon (skysurf's default: 10 min)."""
 
 DEFAULT_MERGE_RADIUS_M = 150.0
 """Two lift reports closer than this are taken as one updraft."""

@@ -252,7 +252,7 @@ def f1_detection(
 def f2_flight_time(
     telemetry: pd.DataFrame, reserve_frac: float, *, duration_s: float | None = None
 ) -> float:
-    """Eq. F2, F2 = (1/N_u) sum_i sum_{t=1}^{T_s} k_ti / 3600, with the reading notes' k_ti:
+    """Eq. F2, F2 = (1/N_u) sum_i sum_{t=1}^{T_s} k_ti / 3600, with skysurf's reading of k_ti:
     1 in a second in which glider i is airborne with its *remaining* battery fraction at
     least ``reserve_frac`` (B_d, 0..1), else 0 (the printed k_ti tests the consumed fraction,
     which contradicts the text).

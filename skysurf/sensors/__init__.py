@@ -1,4 +1,4 @@
-"""skysurf.sensors: world truth -> what a glider may know (reading notes sec. 3).
+"""skysurf.sensors: world truth -> what a glider may know.
 
 The sensors are the only brain-side code allowed to read the world; their outputs are small
 frozen dataclasses. The camera reads a ``TargetField`` handed to it by ``sim/`` (this package

@@ -2,7 +2,7 @@
 
 A target is seen when its ground distance to the glider is at most the footprint radius
 z tan(theta/2), with z the glider's height above ground and theta the full cone angle of
-the camera (reading notes sec. 3: the paper never gives theta; default 60 deg, the
+the camera (the paper never gives theta; default 60 deg, the
 airframe's ``[camera] fov_deg``). The camera is one of the sensors, the only brain-side code
 that reads the world; what it returns is a small frozen ``CameraObservation``.
 

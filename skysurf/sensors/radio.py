@@ -1,7 +1,7 @@
 """The radio: which gliders hear each other within range T_r, relayed through connected ones.
 
 Messages travel along the connectivity graph (an edge where two gliders are within T_r), so
-a glider hears every glider in its connected component (paper-notes section 3). The sim
+a glider hears every glider in its connected component; the sim
 computes components from positions once per decision tick; brains only see the messages.
 """
 

@@ -1,7 +1,7 @@
 """The total-energy variometer and the lift detector (Eq. energy; Alg. 1 eta_lift).
 
 Total energy per unit weight (an "energy height", m): E = V_a^2 / (2 g) + z. Its rates, with
-the printed typos of Eq. energy corrected (reading notes sec. 3):
+the printed typos of Eq. energy corrected:
 
     dE/dt   = V_a dV_a/dt / g + dz/dt                                   (m/s)
     d2E/dt2 = ((dV_a/dt)^2 + V_a d2V_a/dt2) / g + d2z/dt2               (m/s^2)
@@ -24,7 +24,7 @@ start-up transient from zero). Deterministic, pure Python, about 1-2 us per upda
 
 ``LiftDetector``: lift is met when the netto reading, e_dot plus the expected still-air sink
 of the glider's own polar at its airspeed and bank (sink positive down), exceeds a threshold
-(default 0.3 m/s) continuously for a window (default 2 s) (reading notes sec. 3). The polar
+(default 0.3 m/s) continuously for a window (default 2 s). The polar
 is a callable given to the detector, or the caller passes netto itself.
 """
 

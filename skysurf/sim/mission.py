@@ -1,6 +1,6 @@
 """One mission: the world, the gliders (JSBSim FDM + autopilot + pilot) and the loop.
 
-Rates (DESIGN): FDM and autopilot at fdm_hz inside JSBSim; the thermal field at wind_hz
+Rates: FDM and autopilot at fdm_hz inside JSBSim; the thermal field at wind_hz
 (FlightLoop); guidance at guidance_hz (each pilot's `guidance`); decisions, camera and
 recording at decision_hz. sim/ is the only place that holds both the world's truth and
 the gliders' brains; it hands each brain only its own state and its sensors' readings.

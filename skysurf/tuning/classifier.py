@@ -33,7 +33,7 @@ def one_thread(torch):
 
 @dataclass(frozen=True)
 class ClassifierConfig:
-    """Network and training settings (paper-notes: two hidden layers of 64)."""
+    """Network and training settings (two hidden layers of 64)."""
 
     hidden: int = 64
     epochs: int = 300

@@ -1,4 +1,4 @@
-"""DLnT, delayed learning and tuning (paper Sec. 4.4, Fig. DLnT; paper-notes section 3).
+"""DLnT, delayed learning and tuning (paper Sec. 4.4, Fig. DLnT).
 
 1. Search space delimited around the actual gains (`SearchSpace`); `n_initial` actions: the
    actual gains and their neighbourhood (Gaussian in the unit cube).
@@ -46,7 +46,7 @@ from skysurf.tuning.reference import OBJECTIVES, TRACKED
 
 @dataclass(frozen=True)
 class DLnTConfig:
-    """DLnT's parameters (defaults from paper-notes section 3 where it sets them)."""
+    """DLnT's parameters (skysurf's defaults where the paper sets none)."""
 
     n_initial: int = 10
     buffer_size: int = 20

@@ -1,6 +1,6 @@
 """Pareto dominance on score vectors (costs: lower is better), as DLnT's labels use it.
 
-Labels for a pair (C_i, C_j) follow paper-notes section 3: -1 if C_i dominates C_j (all <=,
+Labels for a pair (C_i, C_j) follow skysurf's reading of the paper: -1 if C_i dominates C_j (all <=,
 some <), +1 if C_j dominates C_i, 0 otherwise (mutually non-dominated, or equal).
 """
 

@@ -1,6 +1,6 @@
 """Ground targets of the surveillance mission: a target, a field of targets and a spawner.
 
-The paper's world (skysurf paper Sec. 3 and 5; reading notes sec. 1 and 3 "World"): targets
+The paper's world (skysurf paper Sec. 3 and 5): targets
 appear at random places and times over the region of interest, live 6 to 30 min and are
 then gone; a glider sees a target when the target's ground distance to the glider is at most
 its camera's footprint radius z tan(theta/2) (Alg. 1, d_tij; see ``skysurf.sensors.camera``).

@@ -1,4 +1,4 @@
-"""Dominance labels (paper-notes section 3) on hand cases, and the helpers built on them."""
+"""Dominance labels on hand cases, and the helpers built on them."""
 
 from __future__ import annotations
 
