@@ -48,7 +48,7 @@ CAMPAIGN = (
     "tests/experiments/test_campaign.py::test_a_killed_campaign*",
     "tests/experiments/test_oracle_bound.py::*",
     "tests/cli/test_cli_commands.py::test_campaign_and_resume",
-    "tests/planning/test_bench_paths.py::test_tiny_benchmark_through_the_cli",
+    "tests/bench/test_bench_paths.py::test_tiny_benchmark_through_the_cli",
     "tests/plugins/test_plugins.py::test_*_flies",
 )
 FLIGHT = (
@@ -64,13 +64,14 @@ FLIGHT = (
     "tests/tuning/test_problem.py::*",
     "tests/tuning/test_cli_tune.py::test_tune_writes_its_folder",
     "tests/tuning/test_dlnt.py::test_same_seed_same_result*",
+    "tests/tuning/test_methods.py::test_every_registered_method_conforms_and_tunes",
+    "tests/tuning/test_methods.py::test_a_registered_method_tunes*",
     "tests/cli/test_cli_commands.py::test_run_report_replay",
     "tests/cli/test_cli_errors.py::test_run_prints*",
     "tests/cli/test_cli_errors.py::test_demo*",
     "tests/cli/test_cli_errors.py::test_renamed_airframe*",
     "tests/cli/test_cli_errors.py::test_heavier_copy*",
     "tests/cli/test_installed_run.py::*",
-    "tests/planning/test_bench_paths.py::test_ompl*",
 )
 
 
