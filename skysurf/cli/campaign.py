@@ -27,6 +27,7 @@ def register(sub) -> None:
     opt.add_seeds(cam)
     opt.add_seed(cam, help="one seed (the same as --seeds K-K)")
     opt.add_duration_h(cam)
+    opt.add_aircraft(cam)
     opt.add_out(cam, "campaign folder")
     opt.add_force(cam)
     cam.add_argument("--executor", choices=list(EXECUTORS), default="process")
@@ -59,6 +60,7 @@ def _spec(args) -> CampaignSpec:
             scenario_with(scenario, gliders=n, source=_SOURCE)
         except InputError as exc:
             raise InputError(_SOURCE, f"{n}: {exc.detail}", key="--gliders") from None
+    aircraft = _aircraft(scenario, scenario_path, getattr(args, "aircraft", None))
     resume, force = bool(getattr(args, "resume", False)), bool(getattr(args, "force", False))
     if resume and force:
         raise InputError(_SOURCE, "--resume keeps the runs that --force would remove", "--force")
@@ -72,10 +74,34 @@ def _spec(args) -> CampaignSpec:
         out_dir = base if resume else free_run_dir(base)
     try:
         return CampaignSpec(
-            scenario_path, fleet, strategies, seeds, getattr(args, "duration_h", None), out_dir
+            scenario_path,
+            fleet,
+            strategies,
+            seeds,
+            getattr(args, "duration_h", None),
+            out_dir,
+            aircraft,
         )
     except ValueError as exc:
         raise InputError(_SOURCE, str(exc), key="--duration-h") from None
+
+
+def _aircraft(scenario, scenario_path: Path, aircraft: str | None) -> str | None:
+    """``--aircraft`` as every worker will find it (an absolute folder or a bundled name),
+    checked before anything flies; None keeps the scenario's airframe."""
+    if aircraft is None:
+        return None
+    from skysurf.config.loader import resolve_aircraft_folder, scenario_with
+    from skysurf.errors import InputError
+    from skysurf.fdm.airframe import resolve_airframe
+
+    with_it = scenario_with(scenario, aircraft=aircraft, source=_SOURCE)
+    try:
+        folder = resolve_aircraft_folder(with_it, None)
+    except InputError as exc:
+        raise InputError(_SOURCE, exc.detail, key="--aircraft") from None
+    resolve_airframe(folder)  # AirframeError names the file at fault
+    return with_it.aircraft.folder
 
 
 def campaign_cli(args) -> int:

@@ -154,6 +154,7 @@ class RunTask:
     seed: int
     duration_h: float | None
     run_dir: Path
+    aircraft: str | None = None  # an airframe folder replacing the scenario's (None: keep)
 
 
 @dataclass(frozen=True)
@@ -166,6 +167,7 @@ class CampaignSpec:
     seeds: tuple[int, ...]
     duration_h: float | None = None
     out_dir: Path = Path("campaign")
+    aircraft: str | None = None  # an airframe folder for every run (None: the scenario's)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -218,6 +220,7 @@ class CampaignSpec:
                 k,
                 self.duration_h,
                 (self.runs_dir / run_id(s, n, k)).resolve(),
+                self.aircraft,
             )
             for s in self.strategies
             for n in self.fleet
@@ -232,6 +235,7 @@ class CampaignSpec:
             "seeds": list(self.seeds),
             "duration_h": self.duration_h,
             "out_dir": str(self.out_dir.resolve()),
+            **({"aircraft": self.aircraft} if self.aircraft is not None else {}),
         }
 
 
@@ -372,6 +376,7 @@ def run_one(task: RunTask) -> RunRecord:
             strategy=task.strategy,
             seed=task.seed,
             duration_h=task.duration_h,
+            aircraft=task.aircraft,
             source=task.scenario_path,
         )
         started = datetime.now(UTC)
@@ -463,6 +468,13 @@ def _prepare_folder(spec: CampaignSpec, resume: bool, executor: str) -> dict:
                 f"the campaign was flown with duration_h {old.get('duration_h')}, not"
                 f" {spec.duration_h}; choose another --out",
                 key="duration_h",
+            )
+        if old.get("aircraft") != spec.aircraft:
+            raise InputError(
+                meta_path,
+                f"the campaign was flown with aircraft {old.get('aircraft')}, not"
+                f" {spec.aircraft}; choose another --out",
+                key="aircraft",
             )
     spec.runs_dir.mkdir(parents=True, exist_ok=True)
     now = datetime.now(UTC).isoformat()

@@ -1,5 +1,6 @@
 """One CLI convention, through the CLI: ranges, the overwrite rule, deprecations, unknown
-names, one-line errors (exit 2). Most cases stop before anything flies."""
+names, one-line errors (exit 2). Most cases stop before anything flies, so they call the
+`skysurf` entry point in this process (`inproc`); the ones that fly start the command."""
 
 from __future__ import annotations
 
@@ -26,6 +27,29 @@ def cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
         timeout=600,
         cwd=cwd,
     )
+
+
+@pytest.fixture
+def inproc(capsys, monkeypatch):
+    """`skysurf ARGS` through `skysurf.cli.main` in this process (native stdout left alone),
+    answered like a finished subprocess."""
+    import skysurf.cli
+
+    monkeypatch.setattr(skysurf.cli, "divert_native_stdout", lambda: None)
+    monkeypatch.setattr(skysurf.cli.signal, "signal", lambda *a: None)
+
+    def run(*args: str, cwd=None) -> subprocess.CompletedProcess:
+        if cwd is not None:
+            monkeypatch.chdir(cwd)
+        capsys.readouterr()
+        try:
+            code = skysurf.cli.main(list(args))
+        except SystemExit as exc:  # argparse
+            code = exc.code
+        out = capsys.readouterr()
+        return subprocess.CompletedProcess(args, code, out.out, out.err)
+
+    return run
 
 
 def one_error_line(r: subprocess.CompletedProcess, *words: str) -> str:
@@ -83,14 +107,14 @@ def test_fleet_sizes_take_the_same_syntax():
         (("tune", "--budget", "many"), "--budget"),
     ],
 )
-def test_bad_syntax_is_one_line_naming_the_option(args, option, tmp_path):
-    one_error_line(cli(*args, "--out", str(tmp_path / "o")), option)
+def test_bad_syntax_is_one_line_naming_the_option(args, option, tmp_path, inproc):
+    one_error_line(inproc(*args, "--out", str(tmp_path / "o")), option)
 
 
-def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path):
+def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path, inproc):
     """`--seeds 3` still means seeds 1..3 and says so once; the bad fleet size stops the
     campaign before anything flies."""
-    r = cli("campaign", QUICK, "--seeds", "3", "--gliders", "9", "--out", str(tmp_path / "c"))
+    r = inproc("campaign", QUICK, "--seeds", "3", "--gliders", "9", "--out", str(tmp_path / "c"))
     lines = r.stderr.strip().splitlines()
     assert r.returncode == 2 and len(lines) == 2, r.stderr
     assert lines[0].startswith("skysurf: deprecated: --seeds 3 (seeds 1..3)")
@@ -112,8 +136,8 @@ def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path):
         (("step-response", "--channel", "bogus"), "channel", "yaw"),
     ],
 )
-def test_unknown_names_list_the_registered_ones(args, kind, known):
-    line = one_error_line(cli(*args), f"unknown {kind} 'bogus'", "registered:", known)
+def test_unknown_names_list_the_registered_ones(args, kind, known, inproc):
+    line = one_error_line(inproc(*args), f"unknown {kind} 'bogus'", "registered:", known)
     assert "--" in line or "bench_paths.planners" in line  # names the option or the key
 
 
@@ -148,35 +172,36 @@ def full(tmp_path):
         ("bench-paths", BENCH),
     ],
 )
-def test_an_output_that_is_not_empty_is_refused_without_force(args, full):
-    one_error_line(cli(*args, "--out", str(full)), str(full), "--out", "--force")
+def test_an_output_that_is_not_empty_is_refused_without_force(args, full, inproc):
+    one_error_line(inproc(*args, "--out", str(full)), str(full), "--out", "--force")
     assert (full / "keep.txt").read_text() == "mine"
 
 
-def test_report_and_replay_refuse_to_overwrite(full):
+def test_report_and_replay_refuse_to_overwrite(full, inproc):
     (full / "summary.json").write_text("{}")
     (full / "replay.acmi").write_text("old")
     (full / "report").mkdir()
     (full / "report" / "report.md").write_text("old")
-    one_error_line(cli("replay", str(full)), "replay.acmi", "--force")
-    one_error_line(cli("report", str(full)), "report", "--force")
+    one_error_line(inproc("replay", str(full)), "replay.acmi", "--force")
+    one_error_line(inproc("report", str(full)), "report", "--force")
     assert (full / "replay.acmi").read_text() == "old"
 
 
-def test_force_never_removes_the_working_folder(tmp_path):
+def test_force_never_removes_the_working_folder(tmp_path, inproc):
     (tmp_path / "x").write_text("")
-    r = cli("run", QUICK, "--duration-h", "0.001", "--out", ".", "--force", cwd=tmp_path)
+    r = inproc("run", QUICK, "--duration-h", "0.001", "--out", ".", "--force", cwd=tmp_path)
     one_error_line(r, "working folder")
     assert (tmp_path / "x").exists()
 
 
-def test_campaign_force_and_resume_exclude_each_other(full):
-    one_error_line(cli("campaign", QUICK, "--out", str(full), "--force", "--resume"), "--force")
+def test_campaign_force_and_resume_exclude_each_other(full, inproc):
+    one_error_line(inproc("campaign", QUICK, "--out", str(full), "--force", "--resume"), "--force")
 
 
 # -- flights (short) -------------------------------------------------------------------------
 
 
+@pytest.mark.flight
 def test_run_force_replaces_the_folder_and_json_prints_the_summary(full):
     r = cli("run", QUICK, "--duration-h", "0.01", "--out", str(full), "--force", "--json")
     assert r.returncode == 0, r.stderr
@@ -185,6 +210,7 @@ def test_run_force_replaces_the_folder_and_json_prints_the_summary(full):
     assert not (full / "keep.txt").exists() and (full / "summary.json").is_file()
 
 
+@pytest.mark.flight
 def test_demo_duration_convention_and_its_old_spelling():
     new = cli("demo", "--duration-h", str(20 / 3600), "--json")
     old = cli("demo", "--duration-s", "20", "--json")
@@ -195,8 +221,25 @@ def test_demo_duration_convention_and_its_old_spelling():
     assert json.loads(new.stdout)[-1]["t_s"] == pytest.approx(20.0)
 
 
+@pytest.mark.flight
 def test_step_response_takes_every_channel_tune_takes(tmp_path):
     """yaw has no setpoint of its own: its gains show in the roll and heading steps."""
     r = cli("step-response", "--channel", "yaw", "--json")
     assert r.returncode == 0, r.stderr
     assert [d["channel"] for d in json.loads(r.stdout)] == ["roll", "heading"]
+
+
+@pytest.mark.campaign
+def test_campaign_takes_aircraft_like_run(airframe_copy, tmp_path):
+    folder = airframe_copy("mycopy2400")
+    out = tmp_path / "camp"
+    args = ["campaign", QUICK, "--gliders", "1", "--strategies", "non-cooperative", "--seed", "2"]
+    r = cli(*args, "--duration-h", "0.01", "--aircraft", str(folder), "--out", str(out), "--json")
+    assert r.returncode == 0, r.stderr
+    doc = json.loads(r.stdout)
+    assert doc["runs"] == 1 and not doc["failed"]
+    flown = (out / "runs" / "s-non-cooperative_g1_seed2" / "scenario.toml").read_text()
+    assert str(folder) in flown
+    assert json.loads((out / "campaign.json").read_text())["aircraft"] == str(folder)
+    bad = cli(*args, "--aircraft", str(tmp_path / "none"), "--out", str(tmp_path / "c2"))
+    one_error_line(bad, "--aircraft")
