@@ -37,8 +37,7 @@ from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 from matplotlib.ticker import MaxNLocator
 
-from skysurf.analysis.plots import _new_figure, _no_data
-from skysurf.analysis.report import (
+from skysurf.analysis.page import (
     REPORT_DIR,
     Block,
     FigureRef,
@@ -49,6 +48,7 @@ from skysurf.analysis.report import (
     render_markdown,
     save_figure,
 )
+from skysurf.analysis.plots import new_figure, no_data
 from skysurf.atomic import write_atomic
 from skysurf.errors import InputError
 from skysurf.experiments.tables import (
@@ -460,7 +460,7 @@ def _draw_panel(ax, data: CampaignData, metric: MetricSpec, strategies, fleet) -
     ax.set_title(f"{metric.title} ({level})", **title_kw)
     ax.grid(True, axis="y", alpha=0.3)
     if finite.empty:
-        _no_data(ax, f"{metric.title}: not recorded in this campaign's runs")
+        no_data(ax, f"{metric.title}: not recorded in this campaign's runs")
         ax.set_ylim(0.0, 1.0)
         return
     missing: list[float] = []
@@ -558,7 +558,7 @@ def box_figure(data: CampaignData, spec: CampaignFigure) -> Figure:
     strategies, fleet = data.strategies, data.fleet
     k = len(spec.metrics)
     width = min(16.0, max(9.0, 2.0 + 0.45 * len(strategies) * len(fleet)))
-    fig = _new_figure((width, 0.9 + 3.3 * k))
+    fig = new_figure((width, 0.9 + 3.3 * k))
     axes = fig.subplots(k, 1, sharex=True, squeeze=False)[:, 0]
     for ax, key in zip(axes, spec.metrics, strict=True):
         ax.set_gid(f"panel-{key}")
@@ -643,14 +643,14 @@ def _summary_table(data: CampaignData) -> Table:
 def _paper_tables(data: CampaignData) -> list[Table]:
     """The paper's tables (skysurf.experiments.tables) as page tables, one per figure:
     fleet sizes down, strategies across, the oracle marked as the bound."""
-    from skysurf.experiments.tables import _SECTIONS, _TITLES
+    from skysurf.experiments.tables import SECTIONS, TITLES
 
     out = []
     tables = campaign_tables(data.runs, data.gliders, data.folder)
     for name in TABLES:
         table = tables[name]
         if table.empty:
-            out.append(Table(_TITLES.get(name, name), ("note",), (("No finished runs.",),)))
+            out.append(Table(TITLES.get(name, name), ("note",), (("No finished runs.",),)))
             continue
         strategies = strategy_order(table["strategy"])
         fleet = sorted(int(n) for n in table["n_gliders"].unique())
@@ -658,12 +658,12 @@ def _paper_tables(data: CampaignData) -> list[Table]:
             (r["strategy"], int(r["n_gliders"])): pd.Series(r) for r in table.to_dict("records")
         }
         header = ("gliders", *(display_name(s) for s in strategies))
-        for title, cell in _SECTIONS[name]:
+        for title, cell in SECTIONS[name]:
             rows = tuple(
                 (str(n), *(cell(by_key[(s, n)]) if (s, n) in by_key else "–" for s in strategies))
                 for n in fleet
             )
-            out.append(Table(f"{_TITLES.get(name, name)}: {title}", header, rows))
+            out.append(Table(f"{TITLES.get(name, name)}: {title}", header, rows))
     return out
 
 

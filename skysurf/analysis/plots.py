@@ -35,6 +35,8 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Circle, Patch
 from matplotlib.patches import Polygon as PolygonPatch
 
+from skysurf.analysis.colours import OTHER_STATE
+from skysurf.analysis.colours import STATE_COLOURS as STATE_TABLE
 from skysurf.interfaces.states import SoarState
 from skysurf.runfolder import RunFolder
 from skysurf.units import G_MPS2
@@ -50,26 +52,17 @@ __all__ = [
     "glider_colour",
     "lift_map_figure",
     "lift_map_grid",
+    "new_figure",
+    "no_data",
     "state_spans",
     "thermal_lifecycle_figure",
     "thermals_near_tracks",
     "tracks_figure",
 ]
 
-# One fixed colour per soaring state, the same in every figure and every run.
-STATE_COLOURS: dict[str, str] = {
-    SoarState.FOLLOW_COVERAGE.value: "#1f77b4",  # blue
-    SoarState.EXPLORE.value: "#17becf",  # cyan
-    SoarState.GO_TO_MAPPED_LIFT.value: "#9467bd",  # purple
-    SoarState.SEARCHING_ORBIT.value: "#e377c2",  # pink
-    SoarState.FIRST_TURN.value: "#ff7f0e",  # orange
-    SoarState.EXPLOIT.value: "#d62728",  # red
-    SoarState.CHASE_LIFT.value: "#bcbd22",  # olive
-    SoarState.ENGINE.value: "#2ca02c",  # green
-    SoarState.MAINTAIN_SAFETY.value: "#8c564b",  # brown
-    SoarState.MISSION_ENDED.value: "#7f7f7f",  # grey
-}
-_UNKNOWN_STATE_COLOUR = "#000000"
+# One fixed colour per soaring state, the same in every figure and every run (by state value).
+STATE_COLOURS: dict[str, str] = {s.value: c.figure for s, c in STATE_TABLE.items()}
+_UNKNOWN_STATE_COLOUR = OTHER_STATE.figure
 _GLIDER_COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b")
 _ENERGY_COLOUR = "#9b30ff"
 _ROI_KW = {"fill": False, "edgecolor": "black", "linewidth": 1.2, "zorder": 4}
@@ -79,7 +72,7 @@ _ROI_KW = {"fill": False, "edgecolor": "black", "linewidth": 1.2, "zorder": 4}
 # --------------------------------------------------------------------------------------------
 
 
-def _new_figure(figsize: tuple[float, float]) -> Figure:
+def new_figure(figsize: tuple[float, float]) -> Figure:
     fig = Figure(figsize=figsize, dpi=110, layout="constrained")
     FigureCanvasAgg(fig)  # the Agg backend, explicitly, for this figure only
     return fig
@@ -197,7 +190,7 @@ def _entered_thermals(run: RunFolder) -> pd.DataFrame:
     return ent
 
 
-def _no_data(ax, text: str) -> None:
+def no_data(ax, text: str) -> None:
     ax.text(
         0.5,
         0.5,
@@ -236,7 +229,7 @@ def tracks_figure(run: RunFolder) -> Figure:
     came near are drawn, the entered ones outlined and labelled, all others faint."""
     x0, y0, x1, y1 = run.roi_bounds()
     aspect = (y1 - y0) / max(x1 - x0, 1e-9)
-    fig = _new_figure((10.0, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
+    fig = new_figure((10.0, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
     ax = fig.add_subplot()
     tel = run.telemetry
 
@@ -316,7 +309,7 @@ def tracks_figure(run: RunFolder) -> Figure:
     if len(tel):
         extra = (tel.x_m.min(), tel.y_m.min(), tel.x_m.max(), tel.y_m.max())
     else:
-        _no_data(ax, "no telemetry")
+        no_data(ax, "no telemetry")
     _set_roi_view(ax, run, extra=extra)
 
     order = [s.value for s in SoarState]
@@ -345,7 +338,7 @@ def altitude_energy_figure(run: RunFolder) -> Figure:
     background shaded by state, with the Z_min / Z / Z_max lines."""
     gids = run.glider_ids or (1,)
     n = len(gids)
-    fig = _new_figure((11.0, 1.0 + 2.1 * n))
+    fig = new_figure((11.0, 1.0 + 2.1 * n))
     axes = fig.subplots(n, 1, sharex=True, squeeze=False)[:, 0]
     scale, tlabel = _time_scale(run.duration_s)
     so = run.scenario.soaring
@@ -392,7 +385,7 @@ def altitude_energy_figure(run: RunFolder) -> Figure:
             ax.plot(t, e, color=_ENERGY_COLOUR, lw=2.4, alpha=0.55, gid=f"energy-{gid}")
             ax.plot(t, z, color="black", lw=1.0, label="altitude z", gid=f"alt-{gid}")
         else:
-            _no_data(ax, "no telemetry")
+            no_data(ax, "no telemetry")
         end = _ended_early(run, gid)
         if end:
             ax.axvline(end[0] / scale, color="crimson", lw=1.2)
@@ -432,7 +425,7 @@ def altitude_energy_figure(run: RunFolder) -> Figure:
 def battery_figure(run: RunFolder) -> Figure:
     """Battery remaining per glider with the reserve B_d, and the motor-on spans below."""
     gids = run.glider_ids or (1,)
-    fig = _new_figure((11.0, 5.2 + 0.25 * len(gids)))
+    fig = new_figure((11.0, 5.2 + 0.25 * len(gids)))
     ax, ax_m = fig.subplots(
         2, 1, sharex=True, gridspec_kw={"height_ratios": [3.0, 0.5 + 0.25 * len(gids)]}
     )
@@ -532,7 +525,7 @@ def lift_map_figure(run: RunFolder) -> Figure:
     mapped feature positions, faint tracks and the true thermals that were entered."""
     x0, y0, x1, y1 = run.roi_bounds()
     aspect = (y1 - y0) / max(x1 - x0, 1e-9)
-    fig = _new_figure((9.5, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
+    fig = new_figure((9.5, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
     ax = fig.add_subplot()
     grid, extent = lift_map_grid(run)
     vmax = float(grid.max()) if grid.size else 0.0
@@ -569,7 +562,7 @@ def lift_map_figure(run: RunFolder) -> Figure:
                 label=f"G{int(g)} mapped features",
             )
     else:
-        _no_data(ax, "no lift features were mapped in this run")
+        no_data(ax, "no lift features were mapped in this run")
     ent = _entered_thermals(run)
     th = run.thermals
     if len(ent):
@@ -600,7 +593,7 @@ def thermal_lifecycle_figure(run: RunFolder) -> Figure:
     entries marked per glider. Time outside the mission is shaded grey."""
     th = _alive_in_mission(run.thermals, run.duration_s).sort_values("birth_s", kind="stable")
     n = len(th)
-    fig = _new_figure((11.0, max(3.2, min(8.5, 1.8 + 0.16 * n))))
+    fig = new_figure((11.0, max(3.2, min(8.5, 1.8 + 0.16 * n))))
     ax = fig.add_subplot()
     scale, tlabel = _time_scale(run.duration_s)
     t_end = run.duration_s / scale
@@ -608,7 +601,7 @@ def thermal_lifecycle_figure(run: RunFolder) -> Figure:
     ax.set_title(_title(run, f"Thermal lifecycles ({n} alive during the mission)"), fontsize=10)
     if n == 0:
         ax.set_xlim(0.0, t_end)
-        _no_data(ax, "no thermal was alive during the mission")
+        no_data(ax, "no thermal was alive during the mission")
         ax.set_yticks([])
         return fig
     ent = _entered_thermals(run)
@@ -729,7 +722,7 @@ def coverage_figure(run: RunFolder) -> Figure:
     x0, y0, x1, y1 = run.roi_bounds()
     cell = max(50.0, max(x1 - x0, y1 - y0) / 300.0)
     aspect = (y1 - y0) / max(x1 - x0, 1e-9)
-    fig = _new_figure((9.5, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
+    fig = new_figure((9.5, max(4.5, min(9.0, 7.5 * aspect + 0.8))))
     ax = fig.add_subplot()
     counts, extent, frac = coverage_grid(run, cell)
     finite = counts[np.isfinite(counts)]

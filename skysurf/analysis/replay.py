@@ -53,6 +53,7 @@ import numpy as np
 import pandas as pd
 
 from skysurf import __version__
+from skysurf.analysis.colours import OTHER_STATE, STATE_COLOURS
 from skysurf.geo import GeodeticOrigin
 from skysurf.runfolder import RunFolder, write_atomic
 from skysurf.world.thermals import lifecycle_tau
@@ -76,20 +77,9 @@ KML_NAME = "tracks.kml"
 REFERENCE_TIME = "2026-01-01T00:00:00Z"
 _REFERENCE_DT = datetime(2026, 1, 1, tzinfo=UTC)
 
-STATE_COLORS: dict[str, str] = {
-    "follow_coverage": "Blue",
-    "explore": "Blue",
-    "first_turn": "Green",
-    "exploit": "Green",
-    "chase_lift": "Green",
-    "engine": "Red",
-    "go_to_mapped_lift": "Yellow",
-    "searching_orbit": "Yellow",
-    "maintain_safety": "Orange",
-    "mission_ended": "Grey",
-}
+STATE_COLORS: dict[str, str] = {s.value: c.tacview for s, c in STATE_COLOURS.items()}
 """Tacview colour name of each flight state (SoarState values); any other state is White."""
-OTHER_COLOR = "White"
+OTHER_COLOR = OTHER_STATE.tacview
 THERMAL_COLOR = "Cyan"
 TARGET_COLOR = "Violet"
 TARGET_SEEN_COLOR = "White"

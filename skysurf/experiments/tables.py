@@ -158,12 +158,13 @@ def seen_by_several(runs: pd.DataFrame, campaign_dir: str | Path | None = None) 
     else:
         col = pd.Series(math.nan, index=runs.index, dtype=float)
     if campaign_dir is not None and col.isna().any():
-        from skysurf.analysis.metrics import targets_seen_by_several
+        from skysurf.runfolder import RunFolder, names
 
         for idx in col.index[col.isna()]:
-            path = Path(campaign_dir) / "runs" / str(runs.at[idx, "run_id"]) / "detections.parquet"
-            if path.is_file():
-                col.at[idx] = float(len(targets_seen_by_several(pd.read_parquet(path))))
+            folder = Path(campaign_dir) / "runs" / str(runs.at[idx, "run_id"])
+            if (folder / names.DETECTIONS).is_file():
+                run = RunFolder.open(folder, finished=False)
+                col.at[idx] = float(run.targets_seen_by_several)
     return col
 
 
@@ -245,7 +246,7 @@ def _one(col: str, digits: int = 1) -> Callable[[pd.Series], str]:
     return lambda row: _f(row[col], digits)
 
 
-_SECTIONS: dict[str, list[tuple[str, Callable[[pd.Series], str]]]] = {
+SECTIONS: dict[str, list[tuple[str, Callable[[pd.Series], str]]]] = {
     "flight_time": [
         ("Thermal climb per glider, minutes: mean (min-max)", _range("climb_min")),
         ("Thermal climb per glider, % of the mission: mean (min-max)", _range("climb_pct")),
@@ -279,7 +280,7 @@ _SECTIONS: dict[str, list[tuple[str, Callable[[pd.Series], str]]]] = {
     ],
 }
 
-_TITLES = {
+TITLES = {
     "flight_time": "Flight time: unpowered (thermal) and powered (motor) climbs",
     "updrafts": "Updrafts detected and exploited",
     "targets": "Targets detected",
@@ -295,7 +296,7 @@ def _pipe_table(header: list[str], rows: list[list[str]]) -> str:
 
 def table_markdown(name: str, table: pd.DataFrame) -> str:
     """A table as Markdown: one sub-table per figure, fleet sizes down, strategies across."""
-    out = [f"## {_TITLES.get(name, name)}", ""]
+    out = [f"## {TITLES.get(name, name)}", ""]
     if table.empty:
         return "\n".join([*out, "No finished runs.", ""])
     strategies = strategy_order(table["strategy"])
@@ -305,7 +306,7 @@ def table_markdown(name: str, table: pd.DataFrame) -> str:
         f"{s}: {int(table[table.strategy == s].n_runs.sum())}" for s in strategies
     )
     out += [f"Runs used per strategy: {runs_note}.", ""]
-    for title, cell in _SECTIONS[name]:
+    for title, cell in SECTIONS[name]:
         rows = [
             [str(n)] + [cell(by_key[(s, n)]) if (s, n) in by_key else "-" for s in strategies]
             for n in fleets

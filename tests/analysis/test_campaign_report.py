@@ -237,9 +237,9 @@ def test_the_page_links_every_figure_and_holds_the_papers_tables(reported):
             elif line.startswith("| ") and not line.startswith("| gliders"):
                 # same cells; the oracle's column is relabelled, not moved
                 assert line in md, line
-    from skysurf.experiments.tables import _SECTIONS
+    from skysurf.experiments.tables import SECTIONS
 
-    assert p.tables == 1 + sum(len(v) for v in _SECTIONS.values())  # summary + the paper's
+    assert p.tables == 1 + sum(len(v) for v in SECTIONS.values())  # summary + the paper's
     # the failed run is named and left out
     assert FAILED in md and "1 failed" in md and "35 of 36 runs finished" in md
     row = next(ln for ln in md.splitlines() if ln.startswith("| proposed-rho1 | 4 |"))
