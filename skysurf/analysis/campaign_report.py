@@ -59,6 +59,7 @@ from skysurf.experiments.tables import (
     summary_frame,
     write_tables,
 )
+from skysurf.runfolder import RunFolder
 
 __all__ = [
     "CAMPAIGN_FIGURES",
@@ -341,7 +342,7 @@ class CampaignData:
 
 
 def _constraint_frame(folder: Path, runs: pd.DataFrame) -> pd.DataFrame:
-    """runs with the constraint columns filled from runs/<run_id>/summary.json where the
+    """runs with the constraint columns filled from each run's summary where the
     aggregate lacks them (runs.parquet keeps only a summary's scalars)."""
     out = runs.copy()
     for key in CONSTRAINT_KEYS:
@@ -354,14 +355,12 @@ def _constraint_frame(folder: Path, runs: pd.DataFrame) -> pd.DataFrame:
     if "status" in out:
         need &= out["status"] != "error"
     for idx in out.index[need]:
-        path = folder / "runs" / str(out.at[idx, "run_id"]) / "summary.json"
         try:
-            summary = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+            run = RunFolder.open(folder / "runs" / str(out.at[idx, "run_id"]))
+        except InputError:  # not finished, or a summary without them: not recorded
             continue
-        cons = summary.get("constraints") or {}
         for key in CONSTRAINT_KEYS:
-            v = cons.get(key, summary.get(key))
+            v = getattr(run.summary.constraints, key)
             if math.isnan(out.at[idx, key]) and isinstance(v, int | float):
                 out.at[idx, key] = float(v)
     return out

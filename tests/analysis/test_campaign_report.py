@@ -89,6 +89,8 @@ def _summary(strategy: str, n: int, seed: int, rng: np.random.Generator) -> dict
             "network_connected_frac": float(rng.uniform(0.6, 1.0)),
             "fov_overlap_frac": float(rng.uniform(0.0, 0.5)),
             "min_separation_m": float(10.0 ** rng.uniform(0.3, 3.0)),
+            "separation_violations": 0,
+            "no_fly_glider_s": 0.0,
             "turn_rate_violation_glider_s": 0,
             "lift_messages_delivered": 0,
         },
