@@ -16,17 +16,15 @@ limit, 1 when it is not (2 when a command fails). About 2 minutes of wall time h
 from __future__ import annotations
 
 import argparse
-import json
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
-import pandas as pd
-
 from skysurf.analysis.replay import ACMI_NAME
 from skysurf.config.loader import bundled_scenarios_dir
+from skysurf.runfolder import RunFolder
 
 MB = 1e6
 
@@ -60,21 +58,21 @@ def main() -> int:
         # fmt: on
         replay_s = _skysurf("replay", str(run_dir))
         size = (run_dir / ACMI_NAME).stat().st_size
-        summary = json.loads((run_dir / "summary.json").read_text(encoding="utf-8"))
-        tel = pd.read_parquet(run_dir / "telemetry.parquet", columns=["glider_id", "t_s"])
-        spans = tel.groupby("glider_id").t_s.agg(lambda t: t.max() - t.min() + 1.0)
+        run = RunFolder.open(run_dir)
+        summary = run.summary
+        spans = run.telemetry.groupby("glider_id").t_s.agg(lambda t: t.max() - t.min() + 1.0)
         glider_h = float(spans.sum()) / 3600.0
-        statuses = ", ".join(str(g.get("status")) for g in summary.get("gliders", []))
+        statuses = ", ".join(g.status for g in summary.gliders)
         ok = size < args.limit_mb * MB
         print(f"run folder: {run_dir}{'' if args.out else ' (deleted at exit)'}")
         print(
-            f"scenario {summary.get('scenario')}, {summary.get('n_gliders')} gliders,"
-            f" {summary.get('duration_s', 0) / 3600:g} h, strategy {summary.get('strategy')},"
-            f" status {summary.get('status')} (gliders: {statuses})"
+            f"scenario {summary.scenario}, {summary.n_gliders} gliders,"
+            f" {summary.duration_s / 3600:g} h, strategy {summary.strategy},"
+            f" status {summary.status} (gliders: {statuses})"
         )
         print(
-            f"flown {glider_h:.2f} glider-hours; {summary.get('updrafts_spawned')} thermals,"
-            f" {summary.get('targets_spawned')} targets spawned"
+            f"flown {glider_h:.2f} glider-hours; {summary.updrafts_spawned} thermals,"
+            f" {summary.targets_spawned} targets spawned"
         )
         print(f"wall: run {run_s:.0f} s, replay {replay_s:.0f} s")
         print(

@@ -23,6 +23,7 @@ import sys
 import time
 from pathlib import Path
 
+from skysurf.runfolder import write_atomic
 from skysurf.tuning.methods import TUNING_METHODS  # light: loads no optimiser
 
 METHODS = TUNING_METHODS.names()
@@ -133,9 +134,7 @@ def main(argv=None) -> int:
                 rec = json.loads(f.read_text())
             else:
                 rec = run_one(args.channel, m, args.budget, seed)
-                tmp = f.with_name(f".{f.name}.tmp")
-                tmp.write_text(json.dumps(rec, indent=1, default=float))
-                tmp.replace(f)
+                write_atomic(f, json.dumps(rec, indent=1, default=float))
             records.append(rec)
             print(
                 f"{m:>10} seed {seed}: held-out {rec['held_out']:.4f} train {rec['train']:.4f}"

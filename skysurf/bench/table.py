@@ -1,19 +1,19 @@
 """The benchmark's outputs: per-path rows and the summary table (CSV and Markdown, like the
-paper's Table tab_path), written atomically (a temporary file, then ``os.replace``)."""
+paper's Table tab_path), written atomically (``skysurf.runfolder.write_atomic``)."""
 
 from __future__ import annotations
 
 import csv
 import io
 import math
-import os
 from collections.abc import Sequence
 from pathlib import Path
 
+from skysurf.atomic import write_atomic
 from skysurf.bench.config import BenchPathsConfig
 from skysurf.bench.metrics import GliderResult, PlannerSummary
 
-__all__ = ["PAPER_TAB_PATH", "atomic_write", "markdown_table", "write_csv"]
+__all__ = ["PAPER_TAB_PATH", "markdown_table", "write_csv"]
 
 PAPER_TAB_PATH: dict[str, tuple[float, float]] = {
     "HwH": (6025.08, 0.0),
@@ -42,12 +42,6 @@ _LABELS = {
 }
 
 
-def atomic_write(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
-
-
 def write_csv(path: Path, rows: Sequence[dict[str, object]]) -> None:
     buf = io.StringIO()
     if rows:
@@ -55,7 +49,7 @@ def write_csv(path: Path, rows: Sequence[dict[str, object]]) -> None:
         w.writeheader()
         for r in rows:
             w.writerow({k: _csv(v) for k, v in r.items()})
-    atomic_write(path, buf.getvalue())
+    write_atomic(path, buf.getvalue())
 
 
 def _csv(v: object) -> object:

@@ -86,12 +86,13 @@ def load_bench_config(path: str | Path, **overrides: Any):
 def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any]:
     """Run the benchmark and write its outputs into ``out``; returns the summary dict
     (with the verdict of HwH against RRT*, :func:`skysurf.bench.verdict.acceptance`)."""
+    from skysurf.atomic import write_atomic
     from skysurf.bench.figure import plot_paths
     from skysurf.bench.instances import make_instance
     from skysurf.bench.metrics import summarise
     from skysurf.bench.planners import anytime_planners
     from skysurf.bench.runner import run_instance
-    from skysurf.bench.table import atomic_write, markdown_table, write_csv
+    from skysurf.bench.table import markdown_table, write_csv
     from skysurf.bench.verdict import acceptance
     from skysurf.world.nofly import random_irregular_zones
 
@@ -117,7 +118,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
     summary = summarise(results, cfg.planners, anytime_planners())
     write_csv(out / "results.csv", [r.row() for r in results])
     write_csv(out / "table.csv", [s.row() for s in summary])
-    atomic_write(out / "table.md", markdown_table(summary, cfg, cfg.instances, results))
+    write_atomic(out / "table.md", markdown_table(summary, cfg, cfg.instances, results))
     if fig_paths is not None and fig_inst is not None:
         plot_paths(fig_inst, fig_paths, out / "paths.png", cfg.region_m)
     verdict = acceptance(results, cfg)
@@ -131,7 +132,7 @@ def run_bench_paths(cfg, out: Path, show_progress: bool = True) -> dict[str, Any
         "acceptance": verdict,
         "config": json.loads(cfg.model_dump_json()),
     }
-    atomic_write(out / "summary.json", json.dumps(_no_nan(doc), indent=2, allow_nan=False))
+    write_atomic(out / "summary.json", json.dumps(_no_nan(doc), indent=2, allow_nan=False))
     return doc
 
 
