@@ -8,6 +8,7 @@ from pathlib import Path
 
 import numpy as np
 
+from skysurf.atomic import write_atomic
 from skysurf.bench.instances import Instance
 
 __all__ = ["FIGURE_PLANNERS", "plot_paths"]
@@ -67,8 +68,6 @@ def plot_paths(
         ax.axis("off")
     fig.suptitle(f"Instance {inst.index}: paths of {inst.gliders} gliders")
     fig.tight_layout()
-    tmp = out.with_name(f".{out.stem}.tmp.png")
-    fig.savefig(tmp, dpi=110)
+    write_atomic(out, fig, dpi=110)
     plt.close(fig)
-    tmp.replace(out)
     return out

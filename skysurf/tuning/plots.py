@@ -7,6 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
+from skysurf.atomic import write_atomic
 from skysurf.tuning.episode import Episode
 from skysurf.tuning.reference import Reference, Signal
 
@@ -73,9 +74,6 @@ def plot_before_after(
         f"effort {before.scores['effort']:.2f} -> {after.scores['effort']:.2f}"
     )
     fig.tight_layout()
-    out = Path(path)
-    tmp = out.with_name(f".{out.name}.tmp.png")
-    fig.savefig(tmp, dpi=100)
+    out = write_atomic(Path(path), fig, dpi=100)
     plt.close(fig)
-    tmp.replace(out)
     return out
