@@ -27,7 +27,7 @@ from skysurf.runfolder.rows import (
     columns,
     empty_frame,
 )
-from skysurf.runfolder.summary import GliderSummary, Summary
+from skysurf.runfolder.summary import GliderSummary, Summary, upgrade
 
 __all__ = ["RunFolder", "read_json", "targets_seen_by_several"]
 
@@ -94,8 +94,14 @@ class RunFolder:
 
     @cached_property
     def manifest(self) -> dict[str, Any]:
+        """``manifest.json`` (versions, rates, times; empty if absent), its version checked."""
         p = self.file(names.MANIFEST)
-        return read_json(p) if p.is_file() else {}
+        if not p.is_file():
+            return {}
+        doc = read_json(p)
+        if not isinstance(doc, dict):
+            raise InputError(p, "not a JSON object")
+        return upgrade(doc, p)
 
     @cached_property
     def scenario(self):

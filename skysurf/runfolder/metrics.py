@@ -27,6 +27,7 @@ import numpy as np
 import pandas as pd
 from numpy.typing import NDArray
 
+from skysurf.runfolder.rows import DetectionRow, TelemetryRow, WorldRow, columns
 from skysurf.units import G_MPS2, J_PER_WH
 
 __all__ = [
@@ -43,7 +44,7 @@ __all__ = [
     "unique_targets_per_glider",
 ]
 
-TELEMETRY_COLUMNS = (
+_NEEDED_TELEMETRY = {
     "glider_id",
     "t_s",
     "x_m",
@@ -53,9 +54,12 @@ TELEMETRY_COLUMNS = (
     "battery_used_wh",
     "airborne",
     "mass_kg",
-)
-DETECTION_COLUMNS = ("t_s", "glider_id", "target_id")
-TARGET_COLUMNS = ("id", "birth_s", "life_s")
+}
+TELEMETRY_COLUMNS = tuple(c for c in columns(TelemetryRow) if c in _NEEDED_TELEMETRY)
+"""The telemetry columns F2 and F3 read (a subset of the run folder's)."""
+DETECTION_COLUMNS = columns(DetectionRow)
+TARGET_COLUMNS = tuple(c for c in columns(WorldRow) if c in {"id", "birth_s", "life_s"})
+"""The world columns F1 reads of the targets."""
 
 _SECOND_SLACK_S = 1e-3
 

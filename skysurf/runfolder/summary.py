@@ -162,8 +162,9 @@ _UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _v1_to_v2
 
 
 def upgrade(doc: Mapping[str, Any], path: str | Path = "summary.json") -> dict[str, Any]:
-    """``doc`` brought to :data:`SCHEMA_VERSION` by the explicit upgrades, one version at a
-    time; a version this skysurf does not know is an InputError."""
+    """``doc`` (summary.json or manifest.json: both carry the folder's ``schema_version``)
+    brought to :data:`SCHEMA_VERSION` by the explicit upgrades, one version at a time; a
+    version this skysurf does not know is an InputError."""
     version = doc.get(_KEY, 1)
     if isinstance(version, bool) or not isinstance(version, int) or version < 1:
         raise InputError(path, f"must be a whole number >= 1, got {version!r}", key=_KEY)

@@ -144,3 +144,13 @@ def test_write_atomic_writes_each_kind_and_leaves_no_temporary(tmp_path):
     with pytest.raises(TypeError):
         write_atomic(tmp_path / "bad", object())
     assert not list(tmp_path.glob(".*.tmp"))
+
+
+def test_a_manifest_of_a_newer_schema_is_refused(tmp_path):
+    write_json(tmp_path / names.SUMMARY, _summary().to_dict())
+    write_json(tmp_path / names.MANIFEST, {"schema_version": SCHEMA_VERSION + 1, "seed": 4})
+    run = RunFolder.open(tmp_path)
+    with pytest.raises(InputError, match=r"manifest\.json: schema_version: .*newer"):
+        _ = run.manifest
+    write_json(tmp_path / names.MANIFEST, {"seed": 4})  # before the key existed
+    assert RunFolder.open(tmp_path).manifest == {"schema_version": SCHEMA_VERSION, "seed": 4}
