@@ -257,7 +257,7 @@ def test_battery_lines_span_the_mission_with_the_reserve_line(run):
     assert lo <= reserve <= hi
     # the motor strip has a bar for every motor-on span of the telemetry
     motor_ax = fig.axes[1]
-    n_spans = sum(len(plots._motor_spans(run.track(g))) for g in run.glider_ids)
+    n_spans = sum(len(plots.motor_spans(run.track(g))) for g in run.glider_ids)
     n_bars = sum(len(c.get_paths()) for c in motor_ax.collections)
     assert n_bars == n_spans and n_spans > 0
 
