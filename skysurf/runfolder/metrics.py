@@ -1,22 +1,23 @@
 """Mission metrics: the paper's objective functions F1, F2, F3 and target counts.
 
-Pure functions of a finished run's data (pandas DataFrames read from a run folder); they
-never touch a live simulation. The decision loop's time step is Delta_t = 1 s, so the sums
-over t = 1..T_s of the paper are sums over the whole seconds of the run, and one row of a
-1 Hz table stands for one second.
+Pure functions of a run's data (pandas DataFrames); they never touch a live simulation. The
+paper's sums over t = 1..T_s run over the decision ticks of the run, every ``dt_s`` seconds
+(the decision period, 1 s in the paper and by default): one row of a table stands for one tick,
+and every per-second quantity is weighted by ``dt_s`` so that a figure does not depend on the
+decision rate (at 1 Hz the weight is 1 and the sums are the paper's).
 
 Inputs (column names are the contract; extra columns are ignored):
 
-- telemetry, 1 Hz per glider: ``glider_id``, ``t_s`` (s), ``x_m``, ``y_m``, ``alt_m`` (m; the
-  paper's z, height above the flat ground at 0 m), ``battery_remaining_frac`` (0..1),
-  ``battery_used_wh`` (Wh drawn since the start, cumulative), ``airborne`` (bool),
-  ``mass_kg`` (kg).
-- detections: ``t_s``, ``glider_id``, ``target_id``; one row per second a target is inside a
-  glider's camera footprint (d_tij = 1).
+- telemetry, one row per decision tick and glider: ``glider_id``, ``t_s`` (s), ``x_m``,
+  ``y_m``, ``alt_m`` (m; the paper's z, height above the flat ground at 0 m),
+  ``battery_remaining_frac`` (0..1), ``battery_used_wh`` (Wh drawn since the start,
+  cumulative), ``airborne`` (bool), ``mass_kg`` (kg).
+- detections: ``t_s``, ``glider_id``, ``target_id``; one row per decision tick a target is
+  inside a glider's camera footprint (d_tij = 1).
 - targets: ``id``, ``birth_s``, ``life_s``; a target is alive on [birth_s, birth_s + life_s).
 
-Times are rounded to whole seconds (a value more than 1 ms off a whole second is an error);
-a column missing from a frame is an error naming it.
+Times are rounded to ticks (a value more than 1 ms off a multiple of ``dt_s`` is an error); a
+column missing from a frame is an error naming it.
 """
 
 from __future__ import annotations
@@ -75,12 +76,13 @@ def _require(frame: pd.DataFrame, columns: tuple[str, ...], name: str) -> None:
         raise ValueError(f"{name}: missing column(s) {', '.join(missing)}")
 
 
-def _whole_seconds(t_s: pd.Series, name: str) -> NDArray[np.int64]:
+def _ticks(t_s: pd.Series, dt_s: float, name: str) -> NDArray[np.int64]:
+    """The tick index of each time (t_s / dt_s, whole), or a ValueError off the tick grid."""
     t = np.asarray(t_s, dtype=float)
-    sec = np.rint(t)
-    if t.size and not np.all(np.abs(t - sec) <= _SECOND_SLACK_S):
-        raise ValueError(f"{name}: t_s must be on whole seconds (1 Hz decision ticks)")
-    return sec.astype(np.int64)
+    k = np.rint(t / dt_s)
+    if t.size and not np.all(np.abs(t - k * dt_s) <= _SECOND_SLACK_S):
+        raise ValueError(f"{name}: t_s must be on the decision ticks (every {dt_s:g} s)")
+    return k.astype(np.int64)
 
 
 def _check_positive(name: str, value: float) -> float:
@@ -89,34 +91,38 @@ def _check_positive(name: str, value: float) -> float:
     return float(value)
 
 
-def _last_second(duration_s: float | None) -> int | None:
+def _last_tick(duration_s: float | None, dt_s: float) -> int | None:
     if duration_s is None:
         return None
-    return math.floor(_check_positive("duration_s", duration_s) + _SECOND_SLACK_S)
+    return math.floor((_check_positive("duration_s", duration_s) + _SECOND_SLACK_S) / dt_s)
 
 
-def _detection_seconds(detections: pd.DataFrame) -> pd.DataFrame:
-    """Detections as integer (sec, glider_id, target_id), duplicates dropped."""
+def _detection_ticks(detections: pd.DataFrame, dt_s: float) -> pd.DataFrame:
+    """Detections as integer (sec, glider_id, target_id), ``sec`` the tick index, duplicates
+    dropped."""
     _require(detections, DETECTION_COLUMNS, "detections")
     return pd.DataFrame(
         {
-            "sec": _whole_seconds(detections["t_s"], "detections"),
+            "sec": _ticks(detections["t_s"], dt_s, "detections"),
             "glider_id": detections["glider_id"].to_numpy(),
             "target_id": detections["target_id"].to_numpy(),
         }
     ).drop_duplicates(ignore_index=True)
 
 
-def _telemetry_steps(telemetry: pd.DataFrame, duration_s: float | None) -> pd.DataFrame:
-    """Telemetry sorted by (glider, second) with ``sec``; rejects duplicate seconds."""
+def _telemetry_steps(
+    telemetry: pd.DataFrame, duration_s: float | None, dt_s: float
+) -> pd.DataFrame:
+    """Telemetry sorted by (glider, tick) with ``sec`` the tick index; rejects two rows of a
+    glider at the same tick."""
     _require(telemetry, TELEMETRY_COLUMNS, "telemetry")
     if len(telemetry) == 0:
         raise ValueError("telemetry: no rows")
-    tel = telemetry.assign(sec=_whole_seconds(telemetry["t_s"], "telemetry"))
+    tel = telemetry.assign(sec=_ticks(telemetry["t_s"], dt_s, "telemetry"))
     if tel.duplicated(["glider_id", "sec"]).any():
-        raise ValueError("telemetry: more than one row for a glider in the same second")
+        raise ValueError("telemetry: more than one row for a glider at the same tick")
     tel = tel.sort_values(["glider_id", "sec"], kind="stable", ignore_index=True)
-    last = _last_second(duration_s)
+    last = _last_tick(duration_s, dt_s)
     if last is not None:
         tel = tel[tel["sec"] <= last]
     return tel
@@ -133,13 +139,16 @@ def _per_glider_mean(values: pd.Series, glider_id: pd.Series, all_gliders: pd.In
 # --------------------------------------------------------------------------------------------
 
 
-def monitoring_time_s(detections: pd.DataFrame) -> pd.Series:
+def monitoring_time_s(detections: pd.DataFrame, dt_s: float = 1.0) -> pd.Series:
     """Accumulated monitoring time t_m (s) of each detected target: the number of distinct
-    whole seconds in which it was inside at least one glider's footprint (two gliders seeing
-    it in the same second count that second once). Indexed by ``target_id``, ascending."""
-    det = _detection_seconds(detections)
+    decision ticks in which it was inside at least one glider's footprint (two gliders seeing
+    it at the same tick count that tick once), times ``dt_s``. Indexed by ``target_id``,
+    ascending; whole seconds (int) at the default 1-s tick."""
+    dt = _check_positive("dt_s", dt_s)
+    det = _detection_ticks(detections, dt)
     out = det.drop_duplicates(["target_id", "sec"]).groupby("target_id")["sec"].size()
-    return out.rename("monitoring_s").astype(np.int64)
+    out = out.rename("monitoring_s").astype(np.int64)
+    return out if dt == 1.0 else (out * dt).astype(float)
 
 
 def unique_targets_detected(detections: pd.DataFrame) -> int:
@@ -167,11 +176,13 @@ def targets_seen_by_several(detections: pd.DataFrame, min_gliders: int = 2) -> N
     return np.sort(n.index[n >= min_gliders].to_numpy(dtype=np.int64))
 
 
-def decidedly_observed(detections: pd.DataFrame, tau_t_s: float) -> NDArray[np.int64]:
+def decidedly_observed(
+    detections: pd.DataFrame, tau_t_s: float, dt_s: float = 1.0
+) -> NDArray[np.int64]:
     """Ids (ascending) of the targets decidedly observed: accumulated monitoring time
     (``monitoring_time_s``, s) of at least ``tau_t_s`` (s)."""
     tau = _check_positive("tau_t_s", tau_t_s)
-    t_m = monitoring_time_s(detections)
+    t_m = monitoring_time_s(detections, dt_s)
     return np.sort(t_m.index[t_m >= tau].to_numpy(dtype=np.int64))
 
 
@@ -181,7 +192,12 @@ def decidedly_observed(detections: pd.DataFrame, tau_t_s: float) -> NDArray[np.i
 
 
 def f1_detection(
-    detections: pd.DataFrame, targets: pd.DataFrame, tau_t_s: float, duration_s: float
+    detections: pd.DataFrame,
+    targets: pd.DataFrame,
+    tau_t_s: float,
+    duration_s: float,
+    *,
+    dt_s: float = 1.0,
 ) -> float:
     """Eq. F1 as printed:
 
@@ -209,12 +225,14 @@ def f1_detection(
 
     Unit: dimensionless (a sum over 1 s steps of fractions of the live targets; numerically,
     target-seconds of useful observation per live target). ``tau_t_s`` and ``duration_s``
-    in seconds.
+    in seconds. With a decision period ``dt_s`` other than 1 s, t runs over the ticks
+    dt, 2 dt, ..., T_s, t_m counts ticks times ``dt_s`` and each term is weighted by ``dt_s``.
     """
     tau = _check_positive("tau_t_s", tau_t_s)
-    last = _last_second(duration_s)
+    dt = _check_positive("dt_s", dt_s)
+    last = _last_tick(duration_s, dt)
     _require(targets, TARGET_COLUMNS, "targets")
-    det = _detection_seconds(detections)
+    det = _detection_ticks(detections, dt)
     det = det[(det["sec"] >= 1) & (det["sec"] <= last)]
 
     tg_ids = pd.Index(targets["id"].to_numpy())
@@ -226,7 +244,7 @@ def f1_detection(
     if np.any(where < 0):
         unknown = sorted(set(det["target_id"].to_numpy()[where < 0].tolist()))
         raise ValueError(f"detections: target ids not in targets: {unknown[:10]}")
-    sec = det["sec"].to_numpy()
+    sec = det["sec"].to_numpy() * dt if dt != 1.0 else det["sec"].to_numpy()
     alive = (birth[where] <= sec) & (sec < death[where])
     det = det[alive]
     if det.empty:
@@ -234,17 +252,17 @@ def f1_detection(
 
     # t_m before each second: rank of the second among the target's union seconds.
     union = det[["target_id", "sec"]].drop_duplicates().sort_values(["target_id", "sec"])
-    union = union.assign(t_m=union.groupby("target_id").cumcount().to_numpy(dtype=float))
+    union = union.assign(t_m=union.groupby("target_id").cumcount().to_numpy(dtype=float) * dt)
     rows = det.merge(union, on=["target_id", "sec"], how="left", validate="many_to_one")
     t_m = rows["t_m"].to_numpy()
     p = t_m < tau
-    sec = rows["sec"].to_numpy()
+    sec = rows["sec"].to_numpy() * dt if dt != 1.0 else rows["sec"].to_numpy()
     births = np.sort(birth)
     deaths = np.sort(death)
     n_alive = np.searchsorted(births, sec, side="right") - np.searchsorted(
         deaths, sec, side="right"
     )
-    terms = p * np.maximum(t_m, tau) / (tau * n_alive)
+    terms = p * np.maximum(t_m, tau) / (tau * n_alive) * dt
     return float(terms.sum())
 
 
@@ -254,7 +272,11 @@ def f1_detection(
 
 
 def f2_flight_time(
-    telemetry: pd.DataFrame, reserve_frac: float, *, duration_s: float | None = None
+    telemetry: pd.DataFrame,
+    reserve_frac: float,
+    *,
+    duration_s: float | None = None,
+    dt_s: float = 1.0,
 ) -> float:
     """Eq. F2, F2 = (1/N_u) sum_i sum_{t=1}^{T_s} k_ti / 3600, with skysurf's reading of k_ti:
     1 in a second in which glider i is airborne with its *remaining* battery fraction at
@@ -263,16 +285,17 @@ def f2_flight_time(
 
     Seconds t >= 1 (the row at t = 0 is the initial state, not a step), up to
     ``duration_s`` if given. N_u is the number of gliders in ``telemetry``. Unit: hours
-    (mean flight time per glider above the reserve). Duplicate (glider, second) rows are an
-    error.
+    (mean flight time per glider above the reserve). Duplicate (glider, tick) rows are an
+    error. With a decision period ``dt_s``, each tick counts ``dt_s`` seconds.
     """
     if not (math.isfinite(reserve_frac) and 0.0 <= reserve_frac <= 1.0):
         raise ValueError(f"reserve_frac must be in [0, 1], got {reserve_frac!r}")
-    tel = _telemetry_steps(telemetry, duration_s)
+    dt = _check_positive("dt_s", dt_s)
+    tel = _telemetry_steps(telemetry, duration_s, dt)
     gliders = pd.Index(pd.unique(telemetry["glider_id"]))
     tel = tel[tel["sec"] >= 1]
     k = tel["airborne"].astype(bool) & (tel["battery_remaining_frac"] >= reserve_frac)
-    return _per_glider_mean(k.astype(float) / 3600.0, tel["glider_id"], gliders)
+    return _per_glider_mean(k.astype(float) / 3600.0 * dt, tel["glider_id"], gliders)
 
 
 # --------------------------------------------------------------------------------------------
@@ -281,7 +304,11 @@ def f2_flight_time(
 
 
 def f3_energy(
-    telemetry: pd.DataFrame, lambda_penalty: float, *, duration_s: float | None = None
+    telemetry: pd.DataFrame,
+    lambda_penalty: float,
+    *,
+    duration_s: float | None = None,
+    dt_s: float = 1.0,
 ) -> float:
     """Eq. F3 as printed:
 
@@ -300,10 +327,15 @@ def f3_energy(
     charges lambda (``lambda_penalty``, Wh per Wh, dimensionless) times the battery energy of
     every second of powered climb. N_u is the number of gliders in ``telemetry``. Unit: Wh
     (per glider, mean over gliders).
+
+    With a decision period ``dt_s``, "t - 1" is the previous tick; the potential-energy reward
+    is per second of unpowered climb, so weighted by ``dt_s``; the battery term is the energy
+    drawn since the previous tick, which needs no weight.
     """
     if not math.isfinite(lambda_penalty):
         raise ValueError(f"lambda_penalty must be finite, got {lambda_penalty!r}")
-    tel = _telemetry_steps(telemetry, duration_s)
+    dt = _check_positive("dt_s", dt_s)
+    tel = _telemetry_steps(telemetry, duration_s, dt)
     gliders = pd.Index(pd.unique(telemetry["glider_id"]))
     by = tel.groupby("glider_id", sort=False)
     d_alt = by["alt_m"].diff()
@@ -311,6 +343,6 @@ def f3_energy(
     has_prev = d_alt.notna() & (tel["sec"] >= 1)
     c = (d_alt > 0.0) & has_prev
     q = (b_wh > 0.0) & has_prev
-    pe_wh = tel["mass_kg"] * G_MPS2 * tel["alt_m"] / J_PER_WH
+    pe_wh = tel["mass_kg"] * G_MPS2 * tel["alt_m"] / J_PER_WH * dt
     term = np.where(c, np.where(q, -lambda_penalty * b_wh.fillna(0.0), pe_wh), 0.0)
     return _per_glider_mean(pd.Series(term, index=tel.index), tel["glider_id"], gliders)

@@ -644,6 +644,7 @@ class Mission:
             [(t.id, t.birth_s, t.life_s) for t in self.targets], columns=["id", "birth_s", "life_s"]
         )
         so = self.scenario.soaring
+        dt_s = 1.0 / self.rates.decision_hz  # F1-F3 sum over the decision ticks
         det = frames[names.table_name(names.DETECTIONS)]
         gliders = tuple(self._glider_summary(gr, tel) for gr in self.runs)
         statuses = {g.status for g in gliders}
@@ -662,9 +663,9 @@ class Mission:
                 1 for t in self.thermals if t.birth_s < self.duration_s and t.death_s > 0
             ),
             targets_spawned=len(self.targets),
-            F1=f1_detection(det, targets_df, so.tau_t_s, self.duration_s),
-            F2=f2_flight_time(tel, so.reserve_frac),
-            F3=f3_energy(tel, so.lambda_penalty),
+            F1=f1_detection(det, targets_df, so.tau_t_s, self.duration_s, dt_s=dt_s),
+            F2=f2_flight_time(tel, so.reserve_frac, dt_s=dt_s),
+            F3=f3_energy(tel, so.lambda_penalty, dt_s=dt_s),
             targets_detected_unique=int(unique_targets_detected(det)),
             updrafts_detected=len(set().union(*(gr.updrafts_detected for gr in self.runs))),
             updrafts_exploited=len(set().union(*(gr.updrafts_exploited for gr in self.runs))),

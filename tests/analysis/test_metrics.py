@@ -104,7 +104,7 @@ def test_f1_empty_and_errors(detections, targets) -> None:
         f1_detection(detections, targets, 2.0, -1.0)
     with pytest.raises(ValueError, match="target_id"):
         f1_detection(detections.drop(columns="target_id"), targets, 2.0, 5.0)
-    with pytest.raises(ValueError, match="whole seconds"):
+    with pytest.raises(ValueError, match="decision ticks"):
         f1_detection(detections.assign(t_s=detections["t_s"] + 0.5), targets, 2.0, 5.0)
 
 
@@ -136,7 +136,7 @@ def test_f2_errors() -> None:
     tel = _telemetry(1, [0.0, 1.0], [0.0, 0.0], [1.0, 1.0], [True, True])
     with pytest.raises(ValueError, match="reserve_frac"):
         f2_flight_time(tel, 1.5)
-    with pytest.raises(ValueError, match="same second"):
+    with pytest.raises(ValueError, match="same tick"):
         f2_flight_time(pd.concat([tel, tel]), 0.2)
     with pytest.raises(ValueError, match="airborne"):
         f2_flight_time(tel.drop(columns="airborne"), 0.2)
@@ -194,3 +194,44 @@ def test_target_counts(detections: pd.DataFrame) -> None:
     assert_array_equal(decidedly_observed(detections, 3.5), [])
     with pytest.raises(ValueError, match="min_gliders"):
         targets_seen_by_several(detections, min_gliders=0)
+
+
+# --------------------------------------------------------------------------------------------
+# decision ticks faster than 1 Hz: the same flight sampled twice as often gives the same figures
+# --------------------------------------------------------------------------------------------
+
+
+def _halved(frame: pd.DataFrame) -> pd.DataFrame:
+    """Each row at t also at t - 0.5 s (the same state held over a 1-s step, ticked at 2 Hz)."""
+    early = frame.assign(t_s=frame["t_s"] - 0.5)
+    out = pd.concat([early[early.t_s > 0.0], frame], ignore_index=True)
+    return out.sort_values(["glider_id", "t_s"], kind="stable", ignore_index=True)
+
+
+def test_sub_second_ticks_weigh_each_tick_by_its_period(detections, targets) -> None:
+    det = detections[detections.t_s >= 1.0].drop_duplicates()
+    twice = _halved(det)
+    assert monitoring_time_s(twice, 0.5).to_dict() == monitoring_time_s(det).to_dict()
+    assert_array_equal(decidedly_observed(twice, 2.0, 0.5), decidedly_observed(det, 2.0))
+    # F1: a target seen from t = 0.5 s reaches tau a tick earlier than one seen from 1 s;
+    # the per-tick weight keeps the units, so a lone glider seeing one undecided target
+    # for tau seconds scores tau / N_t at any rate
+    one = pd.DataFrame({"id": [1], "birth_s": [0.0], "life_s": [100.0]})
+    seen = pd.DataFrame({"t_s": [1.0, 2.0, 3.0, 4.0], "glider_id": 1, "target_id": 1})
+    f1_1hz = f1_detection(seen, one, 2.0, 10.0)
+    f1_2hz = f1_detection(_halved(seen), one, 2.0, 10.0, dt_s=0.5)
+    assert f1_1hz == pytest.approx(2.0) and f1_2hz == pytest.approx(2.0)
+    tel = pd.concat(
+        [
+            _telemetry(1, [0, 10, 20, 30], [0.0, 0.0, 0.0, 1.0], [1.0, 1.0, 0.5, 0.1], True),
+            _telemetry(2, [5, 4, 3, 2], [0.0, 0.0, 0.0, 0.0], [1.0, 1.0, 1.0, 1.0], True),
+        ],
+        ignore_index=True,
+    )
+    assert f2_flight_time(_halved(tel), 0.2, dt_s=0.5) == pytest.approx(f2_flight_time(tel, 0.2))
+    with pytest.raises(ValueError, match=r"every 0\.5 s"):
+        f2_flight_time(tel.assign(t_s=tel.t_s + 0.25), 0.2, dt_s=0.5)
+    with pytest.raises(ValueError, match="same tick"):
+        f2_flight_time(pd.concat([tel, tel]), 0.2, dt_s=0.5)
+    with pytest.raises(ValueError, match="dt_s"):
+        f3_energy(tel, 1.0, dt_s=0.0)
