@@ -2,7 +2,8 @@
 
 Rates: FDM and autopilot at fdm_hz inside JSBSim; the thermal field at wind_hz
 (FlightLoop); guidance at guidance_hz (each pilot's `guidance`); decisions, camera and
-recording at decision_hz. sim/ is the only place that holds both the world's truth and
+detections at decision_hz; telemetry rows at telemetry_hz (on guidance ticks); lift-map
+snapshots every map_snapshot_s. sim/ is the only place that holds both the world's truth and
 the gliders' brains; it hands each brain only its own state and its sensors' readings.
 """
 
@@ -117,6 +118,8 @@ class Mission:
         self.strategy = STRATEGIES.get(sc.strategy, where=f"{self.path}: strategy")
         r = sc.rates
         self.rates = Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz)
+        self._guid_per_dec = self.rates.guidance_ticks_per_decision
+        self._guid_per_telemetry = r.guidance_hz // r.telemetry_hz  # the schema: divides
         self.duration_s = sc.duration_s
         self.region = Polygon(sc.region.polygon_m)
         self.origin = GeodeticOrigin(
@@ -367,6 +370,8 @@ class Mission:
             for j in range(guid_per_dec):
                 self.loop.advance(wind_per_guid, guide)
                 self._separation(where, k * dt_dec + (j + 1) * dt_guid)
+                if j + 1 < guid_per_dec and self._telemetry_due(k * guid_per_dec + j + 1):
+                    self._record_between(k * dt_dec + (j + 1) * dt_guid)
             self._decision_tick((k + 1) * dt_dec, dt_dec)
             if progress is not None:
                 progress((k + 1) * dt_dec)
@@ -483,31 +488,10 @@ class Mission:
                 gr.thermal_climb_s += dt_s
             if before is SoarState.ENGINE:
                 gr.engine_s += dt_s
-            lift = self.field.updraft_at_mps(s.x_m, s.y_m, t_s, s.alt_m)
-            rec.telemetry.append(
-                TelemetryRow(
-                    t_s=t_s,
-                    glider_id=gid,
-                    x_m=s.x_m,
-                    y_m=s.y_m,
-                    alt_m=s.alt_m,
-                    tas_mps=s.tas_mps,
-                    vu_mps=s.vu_mps,
-                    roll_rad=s.roll_rad,
-                    pitch_rad=s.pitch_rad,
-                    heading_rad=s.heading_rad,
-                    state=pilot.state.value,
-                    task=pilot.task.value,
-                    throttle=s.throttle,
-                    battery_used_wh=s.battery_used_wh,
-                    battery_remaining_frac=s.battery_soc,
-                    airborne=True,
-                    netto_mps=pilot.netto_mps,
-                    lift_true_mps=lift,
-                    footprint_radius_m=cam.radius_m,
-                    mass_kg=self._mass_kg,
-                )
-            )
+            row = self._telemetry_row(gr, s, t_s, cam.radius_m)
+            rec.ticks.append(row)
+            if self._telemetry_due(round(t_s * self.rates.decision_hz) * self._guid_per_dec):
+                rec.telemetry.append(row)
             snap = self.scenario.output.map_snapshot_s
             if int(t_s) % int(snap) == 0:
                 for f, w in pilot.lift_map.live(t_s):
@@ -515,6 +499,46 @@ class Mission:
             if pilot.state is SoarState.MISSION_ENDED:
                 gr.status, gr.ended_at_s = "battery_reserve", t_s
                 self.loop.retire_quietly(gr.index)
+
+    def _telemetry_row(self, gr: GliderRun, s, t_s: float, footprint_m: float) -> TelemetryRow:
+        """One glider's telemetry row: its state ``s`` now, its pilot's flight state, the
+        true lift where it is and its camera footprint radius."""
+        pilot = gr.pilot
+        return TelemetryRow(
+            t_s=t_s,
+            glider_id=gr.index + 1,
+            x_m=s.x_m,
+            y_m=s.y_m,
+            alt_m=s.alt_m,
+            tas_mps=s.tas_mps,
+            vu_mps=s.vu_mps,
+            roll_rad=s.roll_rad,
+            pitch_rad=s.pitch_rad,
+            heading_rad=s.heading_rad,
+            state=pilot.state.value,
+            task=pilot.task.value,
+            throttle=s.throttle,
+            battery_used_wh=s.battery_used_wh,
+            battery_remaining_frac=s.battery_soc,
+            airborne=True,
+            netto_mps=pilot.netto_mps,
+            lift_true_mps=self.field.updraft_at_mps(s.x_m, s.y_m, t_s, s.alt_m),
+            footprint_radius_m=footprint_m,
+            mass_kg=self._mass_kg,
+        )
+
+    def _telemetry_due(self, guidance_tick: int) -> bool:
+        """Whether guidance tick number ``guidance_tick`` (1, 2, ...) is a telemetry tick."""
+        return guidance_tick % self._guid_per_telemetry == 0
+
+    def _record_between(self, t_s: float) -> None:
+        """Telemetry rows at a telemetry tick between two decision ticks (telemetry_hz above
+        decision_hz); rows at decision ticks are written by the decision itself."""
+        for gr in self.runs:
+            if gr.status == "ok" and self.loop.active[gr.index]:
+                s = gr.glider.state()
+                radius = self.camera.radius_m(s.alt_m - self.origin.alt_m)
+                self.recorder.telemetry.append(self._telemetry_row(gr, s, t_s, radius))
 
     def _exchange(self, t_s: float) -> None:
         """Radio: deliver each glider's outbox to the gliders it can reach (relays included),
@@ -639,7 +663,8 @@ class Mission:
 
         frames = self.recorder.frames()
         frames[names.table_name(names.WORLD)] = frame(self._world_rows(), WorldRow)
-        tel = frames[names.table_name(names.TELEMETRY)]
+        # the summary and F2-F3 read every decision tick, whatever the telemetry rate
+        tel = frame(self.recorder.ticks, TelemetryRow)
         targets_df = pd.DataFrame(
             [(t.id, t.birth_s, t.life_s) for t in self.targets], columns=["id", "birth_s", "life_s"]
         )

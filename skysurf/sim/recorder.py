@@ -1,5 +1,9 @@
 """Collects a run's rows (telemetry, events, detections, maps) during the flight.
 
+Telemetry is kept twice over: the rows at the telemetry rate (written) and the rows at the
+decision ticks (the summary and the figures of merit are computed on them); at equal rates
+both lists hold the same rows.
+
 Rows are the typed rows of :mod:`skysurf.runfolder.rows`, appended as they happen and turned
 into DataFrames once at the end (the run folder's columns are the rows' field names).
 """
@@ -16,7 +20,8 @@ class Recorder:
     """Row store of one run."""
 
     def __init__(self) -> None:
-        self.telemetry: list[TelemetryRow] = []
+        self.telemetry: list[TelemetryRow] = []  # at telemetry_hz: the written table
+        self.ticks: list[TelemetryRow] = []  # at every decision tick: the summary's, F2-F3's
         self.events: list[EventRow] = []
         self.detections: list[DetectionRow] = []
         self.maps: list[MapRow] = []
