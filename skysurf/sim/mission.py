@@ -120,6 +120,7 @@ class Mission:
         self.rates = Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz)
         self._guid_per_dec = self.rates.guidance_ticks_per_decision
         self._guid_per_telemetry = r.guidance_hz // r.telemetry_hz  # the schema: divides
+        self._next_snapshot = 1  # the next lift-map snapshot is due at this many periods
         self.duration_s = sc.duration_s
         self.region = Polygon(sc.region.polygon_m)
         self.origin = GeodeticOrigin(
@@ -454,6 +455,7 @@ class Mission:
 
     def _decide_all(self, t_s: float, dt_s: float) -> None:
         rec = self.recorder
+        snapshot = self._snapshot_due(t_s)
         if self.strategy.lift_source is LiftSource.TRUTH:
             truth = self._truth(t_s)
             for gr in self.runs:
@@ -492,8 +494,7 @@ class Mission:
             rec.ticks.append(row)
             if self._telemetry_due(round(t_s * self.rates.decision_hz) * self._guid_per_dec):
                 rec.telemetry.append(row)
-            snap = self.scenario.output.map_snapshot_s
-            if int(t_s) % int(snap) == 0:
+            if snapshot:
                 for f, w in pilot.lift_map.live(t_s):
                     rec.maps.append(MapRow(t_s, gid, f.id, f.x_m, f.y_m, f.strength_mps, w))
             if pilot.state is SoarState.MISSION_ENDED:
@@ -526,6 +527,16 @@ class Mission:
             footprint_radius_m=footprint_m,
             mass_kg=self._mass_kg,
         )
+
+    def _snapshot_due(self, t_s: float) -> bool:
+        """Whether the lift maps are snapshot at this decision tick: the first tick at or after
+        each multiple of map_snapshot_s (after t = 0), at most once per tick."""
+        period_s = self.scenario.output.map_snapshot_s
+        if t_s < self._next_snapshot * period_s - 1e-9:
+            return False
+        while self._next_snapshot * period_s <= t_s + 1e-9:
+            self._next_snapshot += 1
+        return True
 
     def _telemetry_due(self, guidance_tick: int) -> bool:
         """Whether guidance tick number ``guidance_tick`` (1, 2, ...) is a telemetry tick."""
