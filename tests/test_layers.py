@@ -32,15 +32,9 @@ LEAVES = ("errors", "units", "seeds", "geo", "registry", "atomic", "interfaces")
 NOT_IN_BRAIN = ("jsbsim", "skysurf.fdm", "skysurf.autopilot", "skysurf.sim", "skysurf.world")
 NOT_IN_BRAIN += ("skysurf.config", "skysurf.analysis", "skysurf.experiments", "skysurf.tuning")
 
-# Cycles that other parts of issue #15 remove (analysis and experiments, by the run-folder
-# work); listed so that this test catches every new cycle meanwhile. Delete an entry when its
-# edge is gone.
-PENDING_EDGES: frozenset[tuple[str, str]] = frozenset(
-    {
-        ("analysis", "experiments"),  # campaign_report reads experiments.tables
-        ("experiments", "analysis"),  # tables reads analysis.metrics
-    }
-)
+# Cycles that other parts of issue #15 remove; listed so that this test catches every new
+# cycle meanwhile. Delete an entry when its edge is gone (none is left).
+PENDING_EDGES: frozenset[tuple[str, str]] = frozenset()
 
 
 def _module_name(path: Path) -> str:
