@@ -222,7 +222,7 @@ def test_zero_knowledge_keeps_no_lift_map():
     for strategy in ("zero-knowledge", "non-cooperative"):
         data["strategy"] = strategy
         m, r = fly(parse_scenario(data, "one-thermal"))
-        assert r.summary["updrafts_exploited"] == 1, strategy
+        assert r.summary.updrafts_exploited == 1, strategy
         maps[strategy] = r.frames["maps"]
         if strategy == "zero-knowledge":
             assert not [f for gr in m.runs for f in gr.pilot.lift_map.features]
