@@ -1,5 +1,5 @@
 """The benchmark's outputs: per-path rows and the summary table (CSV and Markdown, like the
-paper's Table tab_path), written atomically (``skysurf.runfolder.write_atomic``)."""
+paper's Table tab_path), written atomically (``skysurf.atomic.write_atomic``)."""
 
 from __future__ import annotations
 
