@@ -22,6 +22,7 @@ def test_the_paper_methods_come_first():
     assert TUNING_METHODS.names() == ("dlnt", "nsga3", "remo", "nsga3_warm", "default")
 
 
+@pytest.mark.flight
 @pytest.mark.parametrize("name", TUNING_METHODS.names())
 def test_every_registered_method_conforms_and_tunes(short_reference, name):
     method = TUNING_METHODS[name]
@@ -67,6 +68,7 @@ def start_method():
     TUNING_METHODS.unregister(m.name)
 
 
+@pytest.mark.flight
 def test_a_registered_method_tunes_and_is_accepted_by_config(short_reference, start_method):
     r = tune("roll", "test-start", 5, 1, reference=short_reference, check_steps=False)
     assert len(r.history) == 2 and r.info["nudged"]
