@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 from shapely.geometry import Polygon
 
@@ -12,6 +13,10 @@ from skysurf.agent.traffic import StackingRules
 from skysurf.cooperation.strategies import STRATEGIES, Strategy
 from skysurf.planning.coverage import SweepRule
 from skysurf.planning.hwh import HwHConfig, ZoneMap
+
+if TYPE_CHECKING:  # types only: the brain never loads the schema or the FDM
+    from skysurf.config.scenario import Scenario
+    from skysurf.fdm.airframe import AirframeMetadata
 
 
 @dataclass(frozen=True)
@@ -47,3 +52,36 @@ class PilotConfig:
     zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone (2 R_safe)
     hwh: HwHConfig | None = None  # the HwH planner between waypoints (None: fly straight)
     zone_map: ZoneMap | None = None  # the same zones for HwH's queries
+
+    @classmethod
+    def from_scenario(
+        cls,
+        sc: Scenario,
+        airframe: AirframeMetadata,
+        *,
+        strategy: Strategy,
+        guidance_hz: int,
+        hwh: HwHConfig | None = None,
+        zone_map: ZoneMap | None = None,
+    ) -> PilotConfig:
+        """A pilot's configuration from its scenario ([soaring], [gliders], [aircraft],
+        [[no_fly]]) and its airframe's metadata; the scenario's defaults are the only ones."""
+        so = sc.soaring
+        return cls(
+            thresholds=Thresholds.from_section(so),
+            guidance_hz=guidance_hz,
+            strategy=strategy,
+            c_max_s=so.c_max_s,
+            lift_threshold_mps=so.lift_threshold_mps,
+            lift_window_s=so.lift_window_s,
+            camera_fov_deg=sc.aircraft.camera_fov_deg or airframe.camera.fov_deg,
+            sweep_rule=sc.gliders.sweep_edge,
+            q_u_m=so.q_u_m,
+            grid_cell_m=so.lift_grid_cell_m,
+            climb_airspeed_mps=airframe.guidance.climb_airspeed_mps,
+            circle_bank_rad=math.radians(airframe.guidance.circling_bank_deg),
+            stacking=StackingRules(r_safe_m=so.r_safe_m),
+            no_fly=tuple(z.polygon for z in sc.no_fly),
+            hwh=hwh,
+            zone_map=zone_map,
+        )

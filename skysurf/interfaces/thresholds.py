@@ -7,7 +7,8 @@ read the same fields, so each number (Z = 400 m, the 20 % reserve, ...) is writt
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, fields
+from typing import Any
 
 __all__ = ["Thresholds"]
 
@@ -30,3 +31,11 @@ class Thresholds:
     arrive_m: float = 60.0
     # go to a mapped lift above Z only for at least this expected altitude gain (our decision)
     mapped_lift_min_gain_m: float = 150.0
+
+    @classmethod
+    def from_section(cls, soaring: Any) -> Thresholds:
+        """The thresholds a scenario's [soaring] section sets (every field of the same name);
+        the others keep their defaults."""
+        return cls(
+            **{f.name: getattr(soaring, f.name) for f in fields(cls) if hasattr(soaring, f.name)}
+        )
