@@ -200,6 +200,18 @@ def test_the_scenario_schema_imports_no_brain_and_no_simulation():
     assert bad == []
 
 
+def test_loading_the_scenario_schema_loads_no_planning_no_simulation_and_no_jsbsim():
+    code = (
+        "import sys, skysurf.config\n"
+        "bad = ('jsbsim', 'skysurf.planning', 'skysurf.sim', 'skysurf.agent')\n"
+        "hit = lambda n: any(n == b or n.startswith(b + '.') for b in bad)\n"
+        "print(sorted(n for n in sys.modules if hit(n)))\n"
+    )
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert out.returncode == 0, out.stderr
+    assert out.stdout.strip() == "[]"
+
+
 def test_the_path_benchmark_imports_neither_the_schema_nor_the_world():
     bad = [
         f"{p.relative_to(ROOT.parent)}:{line} imports {name}"
