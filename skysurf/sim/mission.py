@@ -73,16 +73,7 @@ class Mission:
             sc.region.origin_lat_deg, sc.region.origin_lon_deg, sc.region.ground_alt_m
         )
         self.wind_en = (sc.wind.east_mps, sc.wind.north_mps)
-        self.thermals = build_thermals(sc, thermal_spawn_config(sc), self.duration_s, self.wind_en)
-        self.field = ThermalField(
-            self.thermals, self.wind_en, THERMAL_MODELS.get(sc.thermals.model)
-        )
-        self.targets = build_targets(sc, self.region, self.duration_s)
-        self.target_field = TargetField(self.targets)
-        self.zones = NoFlyZones(
-            [z.polygon for z in sc.no_fly],
-            [z.name or f"zone-{k + 1}" for k, z in enumerate(sc.no_fly)],
-        )
+        self._build_world(thermal_spawn_config(sc))
         self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
         gains_path = resolve_gains_file(sc, self.path)
         self.start_gains = load_gains(gains_path) if gains_path is not None else None
@@ -112,14 +103,7 @@ class Mission:
         self.camera = Camera(fov)
         self.recorder = Recorder()
         self.manager = ManagerAdapter(self) if self.strategy.coordinated else None
-        self.separation = SeparationMonitor(sc.soaring.r_safe_m, self.recorder)
-        self.zone_monitor = ZoneMonitor(
-            self.zones.union if len(self.zones) else None,
-            1.0 / self.rates.guidance_hz,
-            self.recorder,
-        )
-        bank_max = self.runs[0].glider.metadata.limits.bank_max_deg
-        self.constraints = ConstraintMonitor(math.radians(bank_max))
+        self._build_monitors()
         self._faults = {}  # glider id -> its first injected fault
         for f in sorted(sc.faults, key=lambda f: f.at_s):
             self._faults.setdefault(f.glider, f)
@@ -128,6 +112,31 @@ class Mission:
         self._where: list[tuple[float, float, float] | None] = [None] * len(self.runs)
         self._wall0: float | None = None
         self._result: MissionResult | None = None
+
+    def _build_world(self, spawn_cfg) -> None:
+        """The world's truth: thermals and their field, targets, no-fly zones."""
+        sc = self.scenario
+        self.thermals = build_thermals(sc, spawn_cfg, self.duration_s, self.wind_en)
+        self.field = ThermalField(
+            self.thermals, self.wind_en, THERMAL_MODELS.get(sc.thermals.model)
+        )
+        self.targets = build_targets(sc, self.region, self.duration_s)
+        self.target_field = TargetField(self.targets)
+        self.zones = NoFlyZones(
+            [z.polygon for z in sc.no_fly],
+            [z.name or f"zone-{k + 1}" for k, z in enumerate(sc.no_fly)],
+        )
+
+    def _build_monitors(self) -> None:
+        """Separation and zones (guidance rate) and the constraints (decision rate)."""
+        self.separation = SeparationMonitor(self.scenario.soaring.r_safe_m, self.recorder)
+        self.zone_monitor = ZoneMonitor(
+            self.zones.union if len(self.zones) else None,
+            1.0 / self.rates.guidance_hz,
+            self.recorder,
+        )
+        bank_max = self.runs[0].glider.metadata.limits.bank_max_deg
+        self.constraints = ConstraintMonitor(math.radians(bank_max))
 
     # ---- the loop ----------------------------------------------------------------------
     @property
