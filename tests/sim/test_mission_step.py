@@ -42,3 +42,23 @@ def test_stepping_to_the_end_flies_the_same_mission_as_run():
     a, b = by_run.summary, by_step.summary
     assert (a.F1, a.F2, a.F3, a.constraints) == (b.F1, b.F2, b.F3, b.constraints)
     assert m.finish() is by_step  # finished once
+
+
+class _AltitudeBias:
+    """A sensor model that reports the altitude 1000 m high (a test double)."""
+
+    def apply(self, sensed, truth):
+        return sensed._replace(alt_m=truth.alt_m + 1000.0)
+
+
+def test_the_brain_reads_the_sensed_state_not_the_fdm():
+    """A model in glider 1's sensed-state layer shows in what it broadcasts (the other glider
+    hears the biased altitude), while the recorded truth stays the FDM's."""
+    m = Mission(_short(strategy="non-cooperative"))
+    m.runs[0].sensor.models = (_AltitudeBias(),)
+    m.step()
+    heard = {r.glider_id: r for r in m.runs[1].pilot.traffic}
+    true_alt = m.runs[0].glider.state().alt_m
+    assert heard[1].z_m == pytest.approx(true_alt + 1000.0)
+    row = next(r for r in m.recorder.telemetry if r.glider_id == 1)
+    assert row.alt_m < 1000.0  # telemetry records the truth
