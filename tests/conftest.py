@@ -48,6 +48,7 @@ CAMPAIGN = (
     "tests/experiments/test_campaign.py::test_a_killed_campaign*",
     "tests/experiments/test_oracle_bound.py::*",
     "tests/cli/test_cli_commands.py::test_campaign_and_resume",
+    "tests/cli/test_convention.py::test_campaign_takes_aircraft_like_run",
     "tests/bench/test_bench_paths.py::test_tiny_benchmark_through_the_cli",
     "tests/plugins/test_plugins.py::test_*_flies",
 )
