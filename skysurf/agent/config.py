@@ -77,6 +77,8 @@ class PilotConfig:
             camera_fov_deg=sc.aircraft.camera_fov_deg or airframe.camera.fov_deg,
             sweep_rule=sc.gliders.sweep_edge,
             q_u_m=so.q_u_m,
+            tau_t_s=so.tau_t_s,
+            delta_t_s=so.delta_t_s,
             grid_cell_m=so.lift_grid_cell_m,
             climb_airspeed_mps=airframe.guidance.climb_airspeed_mps,
             circle_bank_rad=math.radians(airframe.guidance.circling_bank_deg),
