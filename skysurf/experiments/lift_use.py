@@ -9,6 +9,7 @@ an hour each way of flying finds. Every table reads the run folders through
 
 from __future__ import annotations
 
+import math
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -28,6 +29,11 @@ def _runs(campaign_dir: str | Path, name: str) -> Iterator[RunFolder]:
 
 
 LIFT_STATES = tuple(sorted(s.value for s in SOARING))  # first turn, exploit, chase lift
+
+
+def _frame_time(t_s: float, period_s: float) -> float:
+    """The time of the telemetry row at or before ``t_s`` (rows every ``period_s``)."""
+    return float(math.floor(t_s / period_s) * period_s)
 
 
 def _run_key(run_dir: Path) -> tuple[str, int]:
@@ -111,7 +117,7 @@ def not_found_causes(campaign_dir: str) -> pd.DataFrame:
         tel = run.telemetry[["t_s", "glider_id", "x_m", "y_m"]].set_index(["t_s", "glider_id"])
         strategy = _run_key(run.path)[0]
         for g, outcome, t_end in _legs(run.events):
-            key = (float(int(t_end)), g)  # the 1-Hz row of the arrival
+            key = (_frame_time(t_end, run.telemetry_period_s), g)  # the row of the arrival
             if outcome != "not found at its position" or key not in tel.index:
                 continue
             x, y = tel.loc[key, ["x_m", "y_m"]]
@@ -125,7 +131,7 @@ def not_found_causes(campaign_dir: str) -> pd.DataFrame:
 
 
 def fresh_encounters(tel: pd.DataFrame, lift_mps: float, window_s: float = 30.0) -> dict:
-    """Thermal encounters from the truth in one run's 1-Hz telemetry: a glider airborne and not
+    """Thermal encounters from the truth in one run's telemetry: a glider airborne and not
     already in a lift state enters true lift above ``lift_mps``. Counts them, those followed by
     a lift state within ``window_s`` (detected) and those met with the motor on (vario off)."""
     n = found = on_motor = 0
@@ -154,7 +160,7 @@ def encounters(campaign_dir: str, lift_mps: float = 0.5) -> pd.DataFrame:
     for run in _runs(campaign_dir, names.TELEMETRY):
         tel = run.telemetry[["t_s", "glider_id", "airborne", "lift_true_mps", "state"]]
         strategy = _run_key(run.path)[0]
-        hours = float(tel.airborne.sum()) / 3600.0  # 1-Hz rows
+        hours = float(tel.airborne.sum()) * run.telemetry_period_s / 3600.0
         rows.append({"strategy": strategy, "hours": hours, **fresh_encounters(tel, lift_mps)})
     df = pd.DataFrame(rows)
     if df.empty:
@@ -166,15 +172,18 @@ def encounters(campaign_dir: str, lift_mps: float = 0.5) -> pd.DataFrame:
     return g.loc[[s for s in strategy_order(g.index)]]
 
 
-def neighbours_at_lift(ev: pd.DataFrame, tel: pd.DataFrame, radius_m: float) -> tuple[int, int]:
+def neighbours_at_lift(
+    ev: pd.DataFrame, tel: pd.DataFrame, radius_m: float, period_s: float = 1.0
+) -> tuple[int, int]:
     """At every first turn (lift met) of one run: how many of the other airborne gliders were
-    within ``radius_m`` (could use that lift if it were shared), and how many there were."""
+    within ``radius_m`` (could use that lift if it were shared), and how many there were.
+    ``period_s`` is the telemetry's row period."""
     turns = ev[(ev.kind == "state") & (ev.to_state == "first_turn")]
     air = tel[tel.airborne]
     frames = {t: d for t, d in air.groupby("t_s")}
     near = total = 0
     for _, e in turns.iterrows():
-        d = frames.get(float(int(e.t_s)))  # the 1-Hz telemetry frame of that second
+        d = frames.get(_frame_time(e.t_s, period_s))  # the telemetry frame of that moment
         if d is None:
             continue
         me = d[d.glider_id == e.glider_id]
@@ -193,7 +202,7 @@ def lift_neighbours(campaign_dir: str, radius_m: float = 1500.0) -> pd.DataFrame
     rows = []
     for run in _runs(campaign_dir, names.EVENTS):
         tel = run.telemetry[["t_s", "glider_id", "x_m", "y_m", "airborne"]]
-        near, total = neighbours_at_lift(run.events, tel, radius_m)
+        near, total = neighbours_at_lift(run.events, tel, radius_m, run.telemetry_period_s)
         rows.append((*_run_key(run.path), near, total))
     df = pd.DataFrame(rows, columns=["strategy", "n_gliders", "near", "total"])
     if df.empty:
@@ -219,13 +228,14 @@ def detection_rates(campaign_dir: str) -> pd.DataFrame:
         tel["activity"] = _activity(tel)
         det = run.detections
         first = det.groupby(["glider_id", "target_id"]).t_s.min().reset_index()
-        first["t_s"] = np.floor(first.t_s)  # the 1-Hz telemetry row of that second
+        period_s = run.telemetry_period_s
+        first["t_s"] = np.floor(first.t_s / period_s) * period_s  # the row of that moment
         hit = first.merge(tel[["t_s", "glider_id", "activity"]], on=["t_s", "glider_id"])
-        seconds = tel.groupby("activity").size()
+        seconds = tel.groupby("activity").size() * period_s
         new = hit.groupby("activity").size().reindex(seconds.index, fill_value=0)
         strategy = _run_key(run.path)[0]
         for act in seconds.index:
-            rows.append((strategy, act, int(seconds[act]), int(new[act])))
+            rows.append((strategy, act, float(seconds[act]), int(new[act])))
     df = pd.DataFrame(rows, columns=["strategy", "activity", "seconds", "new"])
     if df.empty:
         return df

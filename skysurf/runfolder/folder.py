@@ -111,6 +111,11 @@ class RunFolder:
         return load_scenario(self.file(names.SCENARIO))
 
     @property
+    def telemetry_period_s(self) -> float:
+        """Seconds between two telemetry rows of a glider (1 / the scenario's telemetry_hz)."""
+        return 1.0 / float(self.scenario.rates.telemetry_hz)
+
+    @property
     def duration_s(self) -> float:
         if self.summary is not None:
             return float(self.summary.duration_s)

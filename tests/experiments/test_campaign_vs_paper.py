@@ -175,3 +175,12 @@ def test_a_mapped_lift_not_found_is_told_apart_by_the_truth():
     assert lift_use.thermal_at_arrival(world, 600.0, 1200.0, 0.0)[0] == "died first"
     assert lift_use.thermal_at_arrival(world, 1300.0, 1200.0, 0.0)[0] == "none near"  # 1000 s ago
     assert lift_use.thermal_at_arrival(world, 400.0, 2000.0, 0.0)[0] == "none near"  # a target
+
+
+def test_lift_use_finds_the_telemetry_row_at_any_telemetry_rate():
+    from skysurf.experiments.lift_use import _frame_time
+
+    assert _frame_time(12.7, 1.0) == 12.0 == float(int(12.7))
+    assert _frame_time(12.7, 0.5) == 12.5
+    assert _frame_time(12.5, 0.5) == 12.5
+    assert _frame_time(0.3, 0.2) == 0.2
