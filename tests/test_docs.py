@@ -31,7 +31,7 @@ def test_the_readme_has_no_commit_hash_and_starts_with_the_two_commands():
     first = text.split("```bash\n", 1)[1].split("```", 1)[0].splitlines()
     assert first == [
         "pip install . && skysurf run",
-        'pip install ".[test,dask,remo]" && pip install --no-deps ddmtolab==1.0.10'
+        'pip install ".[test,dask,remo,envs]" && pip install --no-deps ddmtolab==1.0.10'
         " && python -m pytest -q",
     ]
 
