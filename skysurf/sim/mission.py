@@ -6,7 +6,9 @@ detections at decision_hz; telemetry rows at telemetry_hz (on guidance ticks); l
 snapshots every map_snapshot_s. sim/ is the only place that holds both the world's truth and
 the gliders' brains; it hands each brain only its sensed state and its sensors' readings.
 
-:meth:`Mission.step` advances one decision tick, :meth:`Mission.run` steps to the end and
+:meth:`Mission.step` advances one decision tick (:meth:`Mission.step_guidance` one guidance
+tick, for the learning environments, which also replace a glider's command through
+:meth:`Mission.set_command`), :meth:`Mission.run` steps to the end and
 :meth:`Mission.finish` hands back the tables and the summary. The parts live beside: the
 builder (:mod:`skysurf.sim.build`), the monitors (:mod:`skysurf.sim.monitors`), the result
 (:mod:`skysurf.sim.result`) and the
@@ -26,6 +28,7 @@ from skysurf.agent.states import SOARING, SoarState
 from skysurf.cooperation.strategies import STRATEGIES, LiftSource, MessageKind
 from skysurf.errors import FDMDivergedError
 from skysurf.geo import GeodeticOrigin
+from skysurf.interfaces.control import Command
 from skysurf.interfaces.rates import Rates
 from skysurf.runfolder.rows import DetectionRow, MapRow, TelemetryRow
 from skysurf.sensors import radio
@@ -108,6 +111,8 @@ class Mission:
         for f in sorted(sc.faults, key=lambda f: f.at_s):
             self._faults.setdefault(f.glider, f)
         self._ticks_done = 0
+        self._guid_done = 0  # guidance ticks flown in the current decision period
+        self._commands: dict[int, Command] = {}  # glider index -> command set from outside
         self._n_ticks = round(self.duration_s * self.rates.decision_hz)
         self._where: list[tuple[float, float, float] | None] = [None] * len(self.runs)
         self._wall0: float | None = None
@@ -155,7 +160,8 @@ class Mission:
             return
         self._wall0 = time.perf_counter()
         for gr in self.runs:
-            gr.apply(gr.pilot.guidance(gr.sensed()))
+            cmd = gr.pilot.guidance(gr.sensed())
+            gr.apply(self._commands.get(gr.index, cmd))
             self.recorder.event(
                 0.0, gr.id, "start", to_state=gr.pilot.state.value, reason="mission start"
             )
@@ -167,19 +173,45 @@ class Mission:
         self.start()
         if self.done:
             return False
+        while not self.step_guidance() and not self.done:
+            pass
+        return not self.done
+
+    def step_guidance(self) -> bool:
+        """Fly one guidance tick (FDM and wind, guidance, the monitors); after the last one of
+        a decision period, the decision tick too. Returns whether a decision tick ran (so a
+        caller stepping at the guidance rate sees the decision ticks)."""
+        self.start()
+        if self.done:
+            return False
         rates = self.rates
         dt_dec = 1.0 / rates.decision_hz
         dt_guid = 1.0 / rates.guidance_hz
-        k = self._ticks_done
+        k, j = self._ticks_done, self._guid_done
         guid_per_dec = self._guid_per_dec
-        for j in range(guid_per_dec):
-            self.loop.advance(rates.wind_ticks_per_guidance, self._guide)
-            self._monitor(k * dt_dec + (j + 1) * dt_guid)
-            if j + 1 < guid_per_dec and self._telemetry_due(k * guid_per_dec + j + 1):
+        self.loop.advance(rates.wind_ticks_per_guidance, self._guide)
+        self._monitor(k * dt_dec + (j + 1) * dt_guid)
+        if j + 1 < guid_per_dec:
+            if self._telemetry_due(k * guid_per_dec + j + 1):
                 self._record_between(k * dt_dec + (j + 1) * dt_guid)
+            self._guid_done = j + 1
+            return False
         self._decision_tick((k + 1) * dt_dec, dt_dec)
-        self._ticks_done = k + 1
-        return not self.done
+        self._ticks_done, self._guid_done = k + 1, 0
+        return True
+
+    def set_command(self, index: int, command: Command | None) -> None:
+        """Fly glider ``index`` on ``command`` instead of its pilot's guidance, from now until
+        the next call (None hands it back to its pilot). Its pilot still senses at every
+        guidance tick (vario, orbit, route), so its maps and messages go on; only the
+        autopilot's command is replaced. The learning environments act through this."""
+        if command is None:
+            self._commands.pop(index, None)
+            return
+        self._commands[index] = command
+        gr = self.runs[index]
+        if self._wall0 is not None and gr.status == "ok":
+            gr.apply(command)
 
     def run(self, progress: Callable[[float], None] | None = None) -> MissionResult:
         """Fly to the end; ``progress`` is told the mission time after every decision tick."""
@@ -204,7 +236,8 @@ class Mission:
         if gr.status == "ok":
             s = gr.glider.state()
             self._where[i] = (s.x_m, s.y_m, s.alt_m)
-            gr.apply(gr.pilot.guidance(gr.sensor.sense(s)))
+            cmd = gr.pilot.guidance(gr.sensor.sense(s))
+            gr.apply(self._commands.get(i, cmd))
         else:
             self._where[i] = None
 
