@@ -327,6 +327,19 @@ class Pilot:
         )
         return self.transitions_since(s.t_s)
 
+    def choose(self, s: SensedState, to: SoarState, reason: str) -> list[Transition]:
+        """An outside choice of the state to fly, made right after :meth:`decide` (the options
+        level of the learning environments): leave the state flown as a rule would, switch
+        and plan the hop. Returns the transition made (none if ``to`` is the state flown)."""
+        if to is self.state:
+            return []
+        self._on_leave(s, to)
+        self._switch(s, to, reason)
+        self.guard.plan(
+            s, self.state in HEADING_STATES, self.traffic, lambda: self._destination_xy(s)
+        )
+        return self.transitions[-1:]
+
     def _priority_at(self, t_s: float) -> Callable[[], np.ndarray]:
         return lambda: self.memory.priority(t_s)
 

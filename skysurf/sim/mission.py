@@ -150,6 +150,21 @@ class Mission:
         return self._ticks_done * (1.0 / self.rates.decision_hz)
 
     @property
+    def guidance_t_s(self) -> float:
+        """Mission time after the guidance ticks flown so far (t_s within a decision period)."""
+        return self.t_s + self._guid_done / self.rates.guidance_hz
+
+    @property
+    def out_of_time(self) -> bool:
+        """True once the scenario's duration is flown."""
+        return self._ticks_done >= self._n_ticks
+
+    @property
+    def mass_kg(self) -> float:
+        """The airframe's mass (kg)."""
+        return self._mass_kg
+
+    @property
     def done(self) -> bool:
         """True once the scenario's duration is flown or no glider flies any more."""
         return self._ticks_done >= self._n_ticks or all(gr.status != "ok" for gr in self.runs)

@@ -1,0 +1,149 @@
+"""The observation: the brain's view of one glider, in a fixed-size gymnasium Dict space.
+
+Every entry comes from the glider's brain side: its sensed state (through its sensors, never
+the FDM's truth), its variometer, its soaring state and task, its own lift map, the traffic
+it heard, its camera frame and the radio messages it received in the step. Lists are padded
+to the sizes of :class:`skysurf.envs.config.Padding` (column 0 of each row: 1 if the row
+holds something). Infinities (a track's "not circling since") are stored as +-BIG, so that
+every value is finite and a decoder gets them back exactly.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from gymnasium import spaces
+
+from skysurf.agent.messages import TargetMessage
+from skysurf.agent.states import SoarState, Task
+from skysurf.interfaces.state import SensedState
+from skysurf.interfaces.traffic import Track
+
+__all__ = [
+    "BIG",
+    "LIFT_FIELDS",
+    "MAP_FIELDS",
+    "SOAR_STATES",
+    "TASKS",
+    "finite",
+    "observation",
+    "observation_space",
+    "unfinite",
+]
+
+BIG = float(np.finfo(np.float64).max)
+SOAR_STATES = tuple(SoarState)
+TASKS = tuple(Task)
+MAP_FIELDS = ("valid", "x_m", "y_m", "strength_mps", "radius_m", "weight")
+LIFT_FIELDS = (
+    "id",
+    "x_m",
+    "y_m",
+    "strength_mps",
+    "radius_m",
+    "first_seen_s",
+    "last_entered_s",
+    "source",  # 0: "self" (the sender's own), else the glider id it came from
+    "exploited",
+    "n_obs",
+)
+MISSION_TARGET, MISSION_FOOTPRINT = 1.0, 2.0
+
+
+def finite(v: float) -> float:
+    """A value with infinities as +-BIG (the observation holds only finite numbers)."""
+    return v if math.isfinite(v) else math.copysign(BIG, v)
+
+
+def unfinite(v: float) -> float:
+    """The inverse of :func:`finite`."""
+    return math.copysign(math.inf, v) if abs(v) == BIG else v
+
+
+def _box(*shape: int) -> spaces.Box:
+    return spaces.Box(-BIG, BIG, shape=shape, dtype=np.float64)
+
+
+def observation_space(padding) -> spaces.Dict:
+    """The observation space of one glider."""
+    p = padding
+    return spaces.Dict(
+        {
+            "own": _box(len(SensedState._fields)),
+            "energy": _box(2),
+            "state": spaces.Discrete(len(SOAR_STATES)),
+            "task": spaces.Discrete(len(TASKS)),
+            "lift_map": _box(p.lift_features, len(MAP_FIELDS)),
+            "traffic": _box(p.traffic, 1 + len(Track._fields)),
+            "camera_radius_m": _box(1),
+            "camera_targets": _box(p.targets_in_view, 4),
+            "lift_messages": _box(p.lift_messages, 3 + len(LIFT_FIELDS)),
+            "mission_messages": _box(p.mission_messages, 7),
+            "decided": spaces.Discrete(2),
+        }
+    )
+
+
+def _rows(n: int, width: int, items) -> np.ndarray:
+    out = np.zeros((n, width))
+    for k, row in enumerate(items):
+        if k >= n:
+            break
+        out[k, 0] = 1.0
+        out[k, 1:] = [finite(float(v)) for v in row]
+    return out
+
+
+def _lift_row(sender: int, f) -> list[float]:
+    source = 0.0 if f.source == "self" else float(f.source)
+    return [
+        sender,
+        f.id,
+        f.x_m,
+        f.y_m,
+        f.strength_mps,
+        f.radius_m,
+        f.first_seen_s,
+        f.last_entered_s,
+        source,
+        float(f.exploited),
+        f.n_obs,
+    ]
+
+
+def _mission_row(m, sender: int) -> list[float]:
+    if isinstance(m, TargetMessage):
+        return [sender, MISSION_TARGET, m.target_id, m.x_m, m.y_m, m.t_s]
+    return [sender, MISSION_FOOTPRINT, m.x_m, m.y_m, m.radius_m, m.t_s]
+
+
+def observation(pilot, sensed: SensedState, inbox, padding, camera_radius_m: float) -> dict:
+    """One glider's observation now: its brain's view and its inbox since the last one."""
+    p = padding
+    live = sorted(pilot.lift_map.live(sensed.t_s), key=lambda fw: -fw[0].strength_mps)
+    cam = inbox.camera
+    targets = list(zip(cam.target_ids, cam.positions, strict=True)) if cam is not None else []
+    return {
+        "own": np.array([finite(float(v)) for v in sensed]),
+        "energy": np.array([pilot.energy.netto_mps, finite(pilot.energy.e_ddot_mps2)]),
+        "state": SOAR_STATES.index(pilot.state),
+        "task": TASKS.index(pilot.task),
+        "lift_map": _rows(
+            p.lift_features,
+            len(MAP_FIELDS),
+            ((f.x_m, f.y_m, f.strength_mps, f.radius_m, w) for f, w in live),
+        ),
+        "traffic": _rows(p.traffic, 1 + len(Track._fields), pilot.traffic),
+        "camera_radius_m": np.array([camera_radius_m]),
+        "camera_targets": _rows(p.targets_in_view, 4, ((i, x, y) for i, (x, y) in targets)),
+        "lift_messages": _rows(
+            p.lift_messages,
+            3 + len(LIFT_FIELDS),
+            ([t_s, *_lift_row(sender, m.feature)] for m, t_s, sender in inbox.lift),
+        ),
+        "mission_messages": _rows(
+            p.mission_messages, 7, (_mission_row(m, sender) for m, sender in inbox.mission)
+        ),
+        "decided": int(inbox.decided),
+    }
