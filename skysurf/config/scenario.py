@@ -16,6 +16,7 @@ exact key.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from typing import Annotated, Literal
 
@@ -40,10 +41,21 @@ from skysurf.interfaces.coverage import SweepRule
 from skysurf.interfaces.rates import Rates
 from skysurf.interfaces.thresholds import Thresholds
 from skysurf.registry import Registry, UnknownNameError
-from skysurf.world.thermals import THERMAL_MODELS, Thermal, ThermalSpawnConfig, mature_thermal
+from skysurf.world.thermals import (
+    THERMAL_MODELS,
+    SourceSpawnConfig,
+    Thermal,
+    ThermalModel,
+    ThermalSite,
+    ThermalSpawnConfig,
+    configure_thermal_model,
+    mature_thermal,
+    model_spawn_overrides,
+)
 
 __all__ = [
     "AircraftConfig",
+    "AllenConfig",
     "AutopilotConfig",
     "FaultSpec",
     "FixedTarget",
@@ -56,6 +68,7 @@ __all__ = [
     "RuleError",
     "Scenario",
     "SoaringConfig",
+    "SourcesConfig",
     "StartSpec",
     "TargetsConfig",
     "ThermalsConfig",
@@ -64,6 +77,9 @@ __all__ = [
     "fixed_thermals",
     "glider_starts",
     "heading_vector",
+    "source_spawn_config",
+    "thermal_model_of",
+    "thermal_site",
     "thermal_spawn_config",
 ]
 
@@ -307,6 +323,45 @@ class FixedThermal(_Section):
         return self
 
 
+class AllenConfig(_Section):
+    """[thermals.allen]: Allen's model (``model = "allen"``): the convective boundary layer.
+    Defaults: a summer afternoon."""
+
+    w_star_mps: Float = Field(2.0, ge=0.0)  # w*, the convective velocity scale
+    zi_m: Float = Field(1500.0, gt=0.0)  # z_i, the boundary-layer height above ground
+    # true: Allen's count N = 0.6 A / (z_i r2) sets the birth rate (N over the mean life);
+    # false: [thermals] rate_per_km2_h does
+    count_from_zi: Bool = True
+
+
+BirthRule = Literal["uniform", "sources"]
+"""Where random thermals are born: ``uniform`` over the region (the paper's Poisson field) or
+at ``sources``, persistent ground sources that release thermals again and again."""
+
+
+class SourcesConfig(_Section):
+    """[thermals.sources]: recurring ground sources (``births = "sources"``). Each source has
+    a fixed place, a radius and core drawn once from the [thermals] ranges, and a mean period
+    drawn once, uniform in [period_min_s, period_max_s]; the gap between two of its releases
+    is its period times a factor uniform in [1 - jitter_frac, 1 + jitter_frac]. A share
+    ``uniform_frac`` of all births stays uniform over the region (Poisson)."""
+
+    per_km2: Float = Field(0.5, gt=0.0)  # sources per km2 (their count rounds area * per_km2)
+    period_min_s: Float | None = Field(None, gt=0.0)  # shortest mean period of a source
+    period_max_s: Float | None = Field(None, gt=0.0)  # longest mean period of a source
+    jitter_frac: Float = Field(0.2, ge=0.0, lt=1.0)  # relative spread of one gap
+    uniform_frac: Float = Field(0.25, ge=0.0, lt=1.0)  # share of births that stay uniform
+
+    @model_validator(mode="after")
+    def _periods(self) -> SourcesConfig:
+        if (self.period_min_s is None) != (self.period_max_s is None):
+            key = "period_max_s" if self.period_max_s is None else "period_min_s"
+            raise RuleError(key, "set both period_min_s and period_max_s")
+        if self.period_min_s is not None:
+            _check_order(self, ("period_min_s", "period_max_s"))
+        return self
+
+
 class ThermalsConfig(_Section):
     """[thermals]: the random birth process (the paper's statistics) and listed thermals.
 
@@ -327,6 +382,9 @@ class ThermalsConfig(_Section):
     # a new thermal's centre keeps this far from the live ones (0: anywhere)
     min_separation_m: Float = Field(0.0, ge=0.0)
     fixed: tuple[FixedThermal, ...] = ()  # listed thermals, beside the random ones
+    births: BirthRule = "uniform"  # where random thermals are born (see the type)
+    sources: SourcesConfig = SourcesConfig()  # the sources, for births = "sources"
+    allen: AllenConfig = AllenConfig()  # Allen's boundary layer, for model = "allen"
 
     @field_validator("model")
     @classmethod
@@ -341,6 +399,11 @@ class ThermalsConfig(_Section):
             ("radius_min_m", "radius_max_m"),
             ("core_min_mps", "core_max_mps"),
         )
+        if self.births == "sources" and self.sources.period_min_s is None:
+            raise RuleError(
+                "sources.period_min_s",
+                'births = "sources" needs the sources\' period: set period_min_s and period_max_s',
+            )
         return self
 
 
@@ -673,11 +736,33 @@ def _chord(poly: Polygon, y_m: float, x0: float, x1: float) -> list[LineString] 
     return sorted(parts, key=lambda g: g.bounds[0]) or None
 
 
+def thermal_site(scenario: Scenario) -> ThermalSite:
+    """The region's bounding box and ground altitude, as thermal models see them."""
+    x0, y0, x1, y1 = scenario.region.bounds_m
+    return ThermalSite(x0, y0, x1, y1, scenario.region.ground_alt_m)
+
+
+def thermal_model_of(scenario: Scenario) -> ThermalModel:
+    """The scenario's thermal model, configured with its own section ``[thermals.<name>]``
+    when the scenario has one (Allen's), over the scenario's site."""
+    t = scenario.thermals
+    model = THERMAL_MODELS.get(t.model)
+    return configure_thermal_model(model, getattr(t, t.model, None), thermal_site(scenario))
+
+
 def thermal_spawn_config(scenario: Scenario) -> ThermalSpawnConfig:
-    """The spawner's parameters over the RoI's bounding box (rate 0 if thermals are off)."""
+    """The spawner's parameters over the RoI's bounding box (rate 0 if thermals are off),
+    with what the thermal model fixes (Allen: radius, w* and the count law)."""
     t = scenario.thermals
     x0, y0, x1, y1 = scenario.region.bounds_m
-    return ThermalSpawnConfig(
+    fixed = model_spawn_overrides(
+        thermal_model_of(scenario),
+        rate_set=not (t.model == "allen" and t.allen.count_from_zi),
+        mean_life_s=0.5 * (t.life_min_s + t.life_max_s),
+    )
+    if not t.enabled:
+        fixed["rate_per_km2_h"] = 0.0
+    cfg = ThermalSpawnConfig(
         x_min_m=x0,
         y_min_m=y0,
         x_max_m=x1,
@@ -690,6 +775,20 @@ def thermal_spawn_config(scenario: Scenario) -> ThermalSpawnConfig:
         core_max_mps=t.core_max_mps,
         rate_per_km2_h=t.rate_per_km2_h if t.enabled else 0.0,
         min_separation_m=t.min_separation_m,
+    )
+    return dataclasses.replace(cfg, **fixed) if fixed else cfg
+
+
+def source_spawn_config(scenario: Scenario) -> SourceSpawnConfig:
+    """The recurring sources' statistics (``births = "sources"``)."""
+    src = scenario.thermals.sources
+    assert src.period_min_s is not None and src.period_max_s is not None  # checked at load
+    return SourceSpawnConfig(
+        per_km2=src.per_km2,
+        period_min_s=src.period_min_s,
+        period_max_s=src.period_max_s,
+        jitter_frac=src.jitter_frac,
+        uniform_frac=src.uniform_frac,
     )
 
 

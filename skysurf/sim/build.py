@@ -30,7 +30,7 @@ from skysurf.planning.hwh import HwHConfig, ZoneMap
 from skysurf.seeds import jsbsim_seed, stream
 from skysurf.sensors.sensed import StateSensor
 from skysurf.world.targets import Target, TargetSpawnConfig, spawn_targets
-from skysurf.world.thermals import Thermal, spawn_thermals
+from skysurf.world.thermals import Thermal, spawn_source_thermals, spawn_thermals
 
 __all__ = [
     "GliderRun",
@@ -108,7 +108,19 @@ def build_thermals(sc, spawn_cfg, duration_s: float, wind_en: tuple[float, float
     from skysurf.config.scenario import fixed_thermals
 
     out: list[Thermal] = []
-    if sc.thermals.enabled:
+    if sc.thermals.enabled and sc.thermals.births == "sources":
+        from skysurf.config.scenario import source_spawn_config
+
+        out, _ = spawn_source_thermals(
+            spawn_cfg,
+            source_spawn_config(sc),
+            duration_s,
+            stream(sc.seed, "thermal-sources"),
+            stream(sc.seed, "thermals"),
+            wind_en_mps=wind_en,
+        )
+        out += fixed_thermals(sc, first_id=max((t.id for t in out), default=0) + 1)
+    elif sc.thermals.enabled:
         out = spawn_thermals(
             spawn_cfg, duration_s, stream(sc.seed, "thermals"), wind_en_mps=wind_en
         )

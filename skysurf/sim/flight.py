@@ -70,6 +70,7 @@ class FlightLoop:
         alt_lo, alt_hi = ALT_RANGE_M
         field = self.field
         updraft = field.updraft_rows_mps
+        sink = field.has_sink  # a field-wide term: evaluate even far from every thermal
         we, wn = self.wind_en_mps
         # thermals that can matter during this call: within reach of the glider's start
         margin_m = MAX_GROUND_SPEED_MPS * (n_ticks + 1) / hz
@@ -88,7 +89,7 @@ class FlightLoop:
                     x, y, z = position()
                     if not alt_lo <= z <= alt_hi:  # also false for NaN
                         raise FDMDivergedError(g.name, g.time_s, f"altitude {z:.3g} m")
-                    w = updraft(rows, x, y, tick / hz, z) if rows else 0.0
+                    w = updraft(rows, x, y, tick / hz, z) if rows or sink else 0.0
                     set_wind(we, wn, w)
                     step(k)
                     self.fdm_steps += k

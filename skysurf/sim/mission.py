@@ -49,7 +49,7 @@ from skysurf.sim.recorder import Recorder
 from skysurf.sim.result import MissionResult, mission_result
 from skysurf.world.nofly import NoFlyZones
 from skysurf.world.targets import TargetField
-from skysurf.world.thermals import THERMAL_MODELS, ThermalField
+from skysurf.world.thermals import ThermalField
 
 __all__ = ["GliderRun", "Mission", "MissionResult", "independent_pattern", "polar_model"]
 
@@ -122,9 +122,9 @@ class Mission:
         """The world's truth: thermals and their field, targets, no-fly zones."""
         sc = self.scenario
         self.thermals = build_thermals(sc, spawn_cfg, self.duration_s, self.wind_en)
-        self.field = ThermalField(
-            self.thermals, self.wind_en, THERMAL_MODELS.get(sc.thermals.model)
-        )
+        from skysurf.config.scenario import thermal_model_of
+
+        self.field = ThermalField(self.thermals, self.wind_en, thermal_model_of(sc))
         self.targets = build_targets(sc, self.region, self.duration_s)
         self.target_field = TargetField(self.targets)
         self.zones = NoFlyZones(

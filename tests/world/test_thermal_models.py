@@ -86,9 +86,9 @@ def test_a_model_that_breaks_the_contract_is_refused_at_registration():
 
 def test_unknown_model_in_a_scenario_names_the_key_and_the_models():
     with pytest.raises(InputError) as err:
-        parse_scenario({"name": "x", "thermals": {"model": "allen"}}, "s.toml")
+        parse_scenario({"name": "x", "thermals": {"model": "lenschow"}}, "s.toml")
     text = str(err.value)
-    assert "thermals.model" in text and "'allen'" in text and "gedeon" in text
+    assert "thermals.model" in text and "'lenschow'" in text and "gedeon, gaussian, allen" in text
 
 
 def test_unknown_model_through_the_cli_is_one_line_exit_2(tmp_path):

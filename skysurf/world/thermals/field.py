@@ -25,7 +25,7 @@ from numpy.typing import ArrayLike, NDArray
 from skysurf.world._checks import check_finite as _check_finite
 from skysurf.world.thermals.gedeon import GEDEON
 from skysurf.world.thermals.lifecycle import _TAU_KNOTS_FRAC, _TAU_KNOTS_VALUE, _tau_scalar
-from skysurf.world.thermals.model import ThermalModel
+from skysurf.world.thermals.model import ThermalModel, model_sink
 from skysurf.world.thermals.thermal import Thermal
 
 __all__ = ["HeldField", "ThermalField"]
@@ -57,6 +57,7 @@ class ThermalField:
         self._thermals = tuple(ordered)
         self._model = model
         self._far_s = float(model.far_s)
+        self._sink = model_sink(model)  # a field-wide term (Allen's environmental sink) or None
         self._wind_en_mps = (wind_e, wind_n)
         self._id = np.array(ids, dtype=np.int64)
         self._x0_m = np.array([th.x_m for th in ordered], dtype=float)
@@ -78,6 +79,8 @@ class ThermalField:
         self._cache_idx = np.empty(0, dtype=np.intp)
         self._cache_arrays: tuple[FloatArray, ...] = ()
         self._cache_rows: tuple[tuple[float, ...], ...] = ()
+        self._amp_t_s = math.nan
+        self._amp_sum = 0.0
 
     # -- container protocol ------------------------------------------------------------------
     @property
@@ -89,6 +92,12 @@ class ThermalField:
     def model(self) -> ThermalModel:
         """The thermal model that shapes every updraft of this field."""
         return self._model
+
+    @property
+    def has_sink(self) -> bool:
+        """Whether the model adds a field-wide term (so a point far from every thermal may
+        still see vertical wind)."""
+        return self._sink is not None
 
     @property
     def wind_en_mps(self) -> tuple[float, float]:
@@ -107,6 +116,7 @@ class ThermalField:
         self._cache_lo_s = float(self._events_s[k - 1]) if k > 0 else -math.inf
         self._cache_hi_s = float(self._events_s[k]) if k < len(self._events_s) else math.inf
         self._cache_idx = idx
+        self._amp_t_s = math.nan  # amplitude_sum_mps's one-entry cache
         inv_life = 1.0 / self._life_s[idx]
         self._cache_arrays = (
             self._cx_ref_m[idx],
@@ -153,6 +163,16 @@ class ThermalField:
             self._select(t_s)
         if self._cache_idx.size == 0:
             return np.zeros(x.shape)
+        if self._sink is not None:
+            z = None if z_m is None else np.broadcast_to(np.asarray(z_m, dtype=float), x.shape)
+            sink = self._sink(self.amplitude_sum_mps(t_s), x, y, z)
+            return self._updraft_mps(x, y, t_s, z_m) + sink
+        return self._updraft_mps(x, y, t_s, z_m)
+
+    def _updraft_mps(
+        self, x: FloatArray, y: FloatArray, t_s: float, z_m: ArrayLike | None
+    ) -> FloatArray:
+        """The sum of the live thermals' updrafts (the live set selected for ``t_s``)."""
         cx, cy, inv_r2, core, birth_over_life, inv_life = self._cache_arrays
         amp = core * np.interp(
             t_s * inv_life - birth_over_life, _TAU_KNOTS_FRAC, _TAU_KNOTS_VALUE, 0.0, 0.0
@@ -169,6 +189,22 @@ class ThermalField:
         z = None if z_m is None else np.broadcast_to(np.asarray(z_m, dtype=float), x.shape)
         profile = self._model.profile(dx, None if z is None else z.reshape(-1, 1))
         return (profile @ amp).reshape(x.shape)
+
+    def amplitude_sum_mps(self, t_s: float) -> float:
+        """Sum of the live thermals' amplitudes tau(t) core at ``t_s`` (the flux a field-wide
+        sink balances)."""
+        if not self._cache_lo_s <= t_s < self._cache_hi_s:
+            self._select(t_s)
+        if self._cache_idx.size == 0:
+            return 0.0
+        if t_s == self._amp_t_s:
+            return self._amp_sum
+        _, _, _, core, birth_over_life, inv_life = self._cache_arrays
+        tau = np.interp(
+            t_s * inv_life - birth_over_life, _TAU_KNOTS_FRAC, _TAU_KNOTS_VALUE, 0.0, 0.0
+        )
+        self._amp_t_s, self._amp_sum = t_s, float(core @ tau)
+        return self._amp_sum
 
     def updraft_at_mps(self, x_m: float, y_m: float, t_s: float, z_m: float | None = None) -> float:
         """Vertical wind at one position: the loop's fast path, in plain Python.
@@ -211,6 +247,8 @@ class ThermalField:
             s = (dx * dx + dy * dy) * inv_r2
             if s < far_s:
                 total += contribution(_tau_scalar(t_s - birth, life) * core, s, z_m)
+        if self._sink is not None:
+            total += float(self._sink(self.amplitude_sum_mps(t_s), x_m, y_m, z_m))
         return total
 
     def updraft_scalar_mps(
@@ -225,6 +263,9 @@ class ThermalField:
             s = ((x_m - cx) ** 2 + (y_m - cy) ** 2) / th.radius_m**2
             tau = _tau_scalar(t_s - th.birth_s, th.life_s)
             total += self._model.contribution_mps(tau * th.core_mps, s, z_m)
+        if self._sink is not None:
+            amp = sum(th.tau_at(t_s) * th.core_mps for th in self._thermals if th.is_alive(t_s))
+            total += float(self._sink(amp, x_m, y_m, z_m))
         return total
 
 

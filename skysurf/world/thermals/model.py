@@ -16,7 +16,8 @@ conformance check every member passes when it is registered.
 from __future__ import annotations
 
 import math
-from typing import Protocol, runtime_checkable
+from dataclasses import dataclass
+from typing import Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
@@ -26,12 +27,32 @@ from skysurf.registry import Registry
 __all__ = [
     "THERMAL_MODELS",
     "ThermalModel",
+    "ThermalSite",
     "check_thermal_model",
+    "configure_thermal_model",
+    "model_sink",
+    "model_spawn_overrides",
     "register_thermal_model",
     "thermal_model",
 ]
 
 FloatArray = NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class ThermalSite:
+    """Where a model's field lives: the region's bounding box and the ground's altitude (for
+    models that need heights above ground or a region-wide balance)."""
+
+    x_min_m: float = 0.0
+    y_min_m: float = 0.0
+    x_max_m: float = 6000.0
+    y_max_m: float = 6000.0
+    ground_alt_m: float = 0.0
+
+    @property
+    def area_m2(self) -> float:
+        return (self.x_max_m - self.x_min_m) * (self.y_max_m - self.y_min_m)
 
 
 @runtime_checkable
@@ -58,6 +79,34 @@ class ThermalModel(Protocol):
         """One thermal's vertical wind at one point, ``amp_mps * profile(s, z_m)``: the
         flight loop's scalar fast path, in plain Python."""
         ...
+
+
+# Optional hooks. A model may also define (the field and the scenario use them when present):
+#   configured(options, site) -> ThermalModel: the model with the scenario's own section
+#       ``[thermals.<name>]`` (None if the scenario has none) over the site;
+#   spawn_overrides(rate_set, mean_life_s) -> dict: spawner fields the model fixes (names of
+#       ThermalSpawnConfig), e.g. a rate from the model's own count law unless the scenario
+#       sets one (rate_set);
+#   sink_mps(amp_sum_mps, x_m, y_m, z_m) -> array: a term over the whole field that depends
+#       on the live thermals' current summed amplitude (Allen's environmental sink).
+# Models without them (Gedeon, Gaussian) take no parameters, fix nothing and have no sink.
+
+
+def configure_thermal_model(model: ThermalModel, options: Any, site: ThermalSite) -> ThermalModel:
+    """The model as the scenario configures it (itself if it has no ``configured`` hook)."""
+    hook = getattr(model, "configured", None)
+    return model if hook is None else hook(options, site)
+
+
+def model_spawn_overrides(model: ThermalModel, rate_set: bool, mean_life_s: float) -> dict:
+    """The spawner fields the model fixes (none without a ``spawn_overrides`` hook)."""
+    hook = getattr(model, "spawn_overrides", None)
+    return {} if hook is None else dict(hook(rate_set, mean_life_s))
+
+
+def model_sink(model: ThermalModel):
+    """The model's field-wide sink term, or None."""
+    return getattr(model, "sink_mps", None)
 
 
 def check_thermal_model(model: object) -> None:
