@@ -157,6 +157,18 @@ def write_figures(
     return written
 
 
+def write_field_figures(run: RunFolder, out_dir: Path) -> list[tuple[FigureSpec, Path]]:
+    """The updraft field and its section (:mod:`skysurf.analysis.field_figures`), for a run
+    whose thermal model is not the default."""
+    from skysurf.analysis.field_figures import run_field_figures
+
+    written = []
+    for spec, fig in run_field_figures(run):
+        written.append((spec, save_figure(fig, out_dir / f"{spec.stem}.png")))
+        fig.clear()
+    return written
+
+
 def run_page(run: RunFolder, figures: Iterable[tuple[FigureSpec, Path]], base: Path) -> Page:
     """The page of one run; figure paths are made relative to ``base`` (the page's folder)."""
     s = run.summary
@@ -193,6 +205,7 @@ def write_report(run_dir: str | Path) -> Path:
     run = RunFolder.open(run_dir)
     out = Path(run_dir) / REPORT_DIR
     figures = write_figures(run, out)
+    figures += write_field_figures(run, out)
     page = run_page(run, figures, out)
     write_atomic(out / "report.md", render_markdown(page))
     write_atomic(out / "report.html", render_html(page))

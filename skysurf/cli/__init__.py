@@ -32,6 +32,7 @@ def build_parser() -> argparse.ArgumentParser:
         bench_paths,
         campaign,
         demo,
+        field,
         polar,
         replay,
         report,
@@ -42,7 +43,7 @@ def build_parser() -> argparse.ArgumentParser:
     )
 
     # one module per command, in the order of `skysurf --help`
-    for command in (run, campaign, replay, report, validate, demo, polar, step_response):
+    for command in (run, campaign, replay, report, validate, field, demo, polar, step_response):
         command.register(sub)
     bench_paths.register(sub)
     tune.register(sub)
