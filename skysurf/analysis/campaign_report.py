@@ -722,6 +722,8 @@ def campaign_page(
 def write_campaign_report(campaign_dir: str | Path) -> Path:
     """Refresh tables/, write the box plots, report.md and report.html of a campaign folder
     into ``campaign_dir/report/``; return the path of report.md."""
+    from skysurf.analysis.learning import campaign_learning
+
     d = Path(campaign_dir)
     data = load_campaign_data(d)
     write_tables(d)
@@ -733,6 +735,9 @@ def write_campaign_report(campaign_dir: str | Path) -> Path:
         figures.append((spec, save_figure(fig, out / f"{spec.stem}.png")))
         fig.clear()
     page = campaign_page(data, figures, out)
+    learning = campaign_learning(data, out)
+    if learning:
+        page = Page(page.title, (*page.blocks, *learning))
     write_atomic(out / "report.md", render_markdown(page).encode("utf-8"))
     write_atomic(out / "report.html", render_html(page).encode("utf-8"))
     return out / "report.md"

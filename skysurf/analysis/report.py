@@ -20,6 +20,7 @@ import os
 from collections.abc import Iterable, Sequence
 from pathlib import Path
 
+from skysurf.analysis.figure_kit import figure_title
 from skysurf.analysis.page import (
     REPORT_DIR,
     Block,
@@ -169,6 +170,32 @@ def write_field_figures(run: RunFolder, out_dir: Path) -> list[tuple[FigureSpec,
     return written
 
 
+def write_learning_figure(run: RunFolder, out_dir: Path):
+    """The run's learning curve (:mod:`skysurf.analysis.learning`) and its figure."""
+    from skysurf.analysis.learning import hourly_climb, learning_figure
+
+    curve = hourly_climb(run.telemetry, run.telemetry_period_s, run.duration_s)
+    fig = learning_figure({run.summary.strategy: curve}, figure_title(run, "Learning curve"))
+    spec = FigureSpec("learning", "Learning curve", lambda _run: None, LEARNING_CAPTION)
+    path = save_figure(fig, out_dir / f"{spec.stem}.png")
+    fig.clear()
+    return curve, (spec, path)
+
+
+LEARNING_CAPTION = (
+    "Altitude gained in thermals (net, soaring states, motor off) per glider-hour airborne,"
+    " hour by hour, and the gliders aloft in each hour."
+)
+
+
+def learning_table(curve) -> Table:
+    """The learning curve as a table."""
+    from skysurf.analysis.learning import learning_table_rows
+
+    header = ("hour", "gliders aloft", "glider-h", "thermal gain (m)", "m per glider-h")
+    return Table("Learning curve, hour by hour", header, learning_table_rows(curve))
+
+
 def run_page(run: RunFolder, figures: Iterable[tuple[FigureSpec, Path]], base: Path) -> Page:
     """The page of one run; figure paths are made relative to ``base`` (the page's folder)."""
     s = run.summary
@@ -206,7 +233,10 @@ def write_report(run_dir: str | Path) -> Path:
     out = Path(run_dir) / REPORT_DIR
     figures = write_figures(run, out)
     figures += write_field_figures(run, out)
+    curve, learning = write_learning_figure(run, out)
+    figures.append(learning)
     page = run_page(run, figures, out)
+    page = Page(page.title, (*page.blocks, learning_table(curve)))
     write_atomic(out / "report.md", render_markdown(page))
     write_atomic(out / "report.html", render_html(page))
     return out / "report.md"

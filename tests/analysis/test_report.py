@@ -172,8 +172,9 @@ def test_report_html_parses_and_links_every_png_relatively(reported):
     p = _Collect()
     p.feed(page)
     p.close()
-    assert p.imgs == [f"{spec.stem}.png" for spec in FIGURES]
-    assert p.tags.count("table") == 2
+    # the default model draws no field; every run has its learning curve, figure and table
+    assert p.imgs == [f"{spec.stem}.png" for spec in FIGURES] + ["learning.png"]
+    assert p.tags.count("table") == 3
     s = json.loads((reported / "summary.json").read_text())
     assert f"{s['F1']:.3f}" in "".join(p.text)
     for src in p.imgs:
