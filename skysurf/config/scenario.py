@@ -798,8 +798,12 @@ def fixed_thermals(scenario: Scenario, first_id: int = 1) -> list[Thermal]:
     centred at (x_m, y_m) at t = 0, drifting with the wind like the others."""
     if not scenario.thermals.enabled:
         return []
+    # a model that fixes every thermal's radius (Allen: its reach, the scale of s) fixes the
+    # listed ones' too; their core_mps stays theirs (for Allen, that thermal's w*)
+    radius_of = model_spawn_overrides(thermal_model_of(scenario), True, 1.0).get("radius_min_m")
     out = []
     for k, f in enumerate(scenario.thermals.fixed):
+        f = f if radius_of is None else f.model_copy(update={"radius_m": radius_of})
         if f.mature:
             th = mature_thermal(
                 first_id + k,

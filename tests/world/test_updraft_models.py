@@ -206,3 +206,14 @@ def test_bad_allen_parameters_through_the_cli_are_one_line_exit_2(tmp_path):
     assert r.returncode == 2, r.stderr
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and str(scenario) in lines[0] and "thermals.allen.zi_m" in lines[0]
+
+
+def test_a_listed_thermal_under_allen_takes_the_models_reach_and_keeps_its_w_star():
+    from skysurf.config.scenario import fixed_thermals
+
+    fixed = {"x_m": 3000.0, "y_m": 3000.0, "radius_m": 80.0, "core_mps": 2.5, "mature": True}
+    sc = parse_scenario({"name": "x", "thermals": {"model": "allen", "fixed": [fixed]}})
+    (th,) = fixed_thermals(sc)
+    assert th.radius_m == pytest.approx(2 * 0.102 * 0.75 * 1500.0) and th.core_mps == 2.5
+    gedeon = parse_scenario({"name": "x", "thermals": {"fixed": [fixed]}})
+    assert fixed_thermals(gedeon)[0].radius_m == 80.0
