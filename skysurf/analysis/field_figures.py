@@ -39,9 +39,14 @@ def scenario_thermals(scenario) -> list[Thermal]:
 
 def field_of(scenario, thermals: Sequence[Thermal]) -> ThermalField:
     """The scenario's field (its configured model and wind) over these thermals."""
-    from skysurf.config.scenario import thermal_model_of
+    from skysurf.config.scenario import thermal_field_options, thermal_model_of
 
-    return ThermalField(thermals, scenario.wind_en_mps, thermal_model_of(scenario))
+    return ThermalField(
+        thermals,
+        scenario.wind_en_mps,
+        thermal_model_of(scenario),
+        **thermal_field_options(scenario),
+    )
 
 
 def altitude_dependent(field: ThermalField) -> bool:

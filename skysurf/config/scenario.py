@@ -78,6 +78,7 @@ __all__ = [
     "glider_starts",
     "heading_vector",
     "source_spawn_config",
+    "thermal_field_options",
     "thermal_model_of",
     "thermal_site",
     "thermal_spawn_config",
@@ -444,10 +445,14 @@ class TargetsConfig(_Section):
 
 
 class WindConfig(_Section):
-    """[wind]: an optional uniform horizontal wind; thermals drift with it."""
+    """[wind]: an optional uniform horizontal wind; thermals drift with it (every model), and
+    lean with height if ``lean_rise_mps`` is set."""
 
     east_mps: Float = 0.0  # wind towards the east
     north_mps: Float = 0.0  # wind towards the north
+    # lean of the thermal cores with height: the core at height h above ground sits
+    # wind * h / lean_rise_mps downwind of its foot (unset: vertical cores, the paper's)
+    lean_rise_mps: Float | None = Field(None, gt=0.0)
 
 
 class SoaringConfig(_Section):
@@ -748,6 +753,14 @@ def thermal_model_of(scenario: Scenario) -> ThermalModel:
     t = scenario.thermals
     model = THERMAL_MODELS.get(t.model)
     return configure_thermal_model(model, getattr(t, t.model, None), thermal_site(scenario))
+
+
+def thermal_field_options(scenario: Scenario) -> dict:
+    """The ThermalField keywords a scenario sets beside its model and wind: the lean."""
+    return {
+        "lean_rise_mps": scenario.wind.lean_rise_mps,
+        "ground_alt_m": scenario.region.ground_alt_m,
+    }
 
 
 def thermal_spawn_config(scenario: Scenario) -> ThermalSpawnConfig:

@@ -82,7 +82,7 @@ class FlightLoop:
             set_wind = g.set_wind_enu
             step = g.step
             x, y, z = position()
-            rows = field.near_rows(x, y, t0 / hz, margin_m)
+            rows = field.near_rows(x, y, t0 / hz, margin_m, z)
             w = 0.0
             try:
                 for tick in range(t0, t0 + n_ticks):

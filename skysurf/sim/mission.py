@@ -122,9 +122,11 @@ class Mission:
         """The world's truth: thermals and their field, targets, no-fly zones."""
         sc = self.scenario
         self.thermals = build_thermals(sc, spawn_cfg, self.duration_s, self.wind_en)
-        from skysurf.config.scenario import thermal_model_of
+        from skysurf.config.scenario import thermal_field_options, thermal_model_of
 
-        self.field = ThermalField(self.thermals, self.wind_en, thermal_model_of(sc))
+        self.field = ThermalField(
+            self.thermals, self.wind_en, thermal_model_of(sc), **thermal_field_options(sc)
+        )
         self.targets = build_targets(sc, self.region, self.duration_s)
         self.target_field = TargetField(self.targets)
         self.zones = NoFlyZones(

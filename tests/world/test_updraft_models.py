@@ -217,3 +217,44 @@ def test_a_listed_thermal_under_allen_takes_the_models_reach_and_keeps_its_w_sta
     assert th.radius_m == pytest.approx(2 * 0.102 * 0.75 * 1500.0) and th.core_mps == 2.5
     gedeon = parse_scenario({"name": "x", "thermals": {"fixed": [fixed]}})
     assert fixed_thermals(gedeon)[0].radius_m == 80.0
+
+
+@pytest.mark.parametrize("name", THERMAL_MODELS.names())
+def test_with_lean_the_core_sits_downwind_by_wind_times_height_over_rise_in_every_model(name):
+    sc = parse_scenario(
+        {
+            "name": "w",
+            "region": {"ground_alt_m": 100.0},
+            "soaring": {"z_min_m": 300.0, "z_m": 500.0, "z_max_m": 1100.0},
+            "gliders": {"start_alt_m": 600.0},
+            "thermals": {"model": name},
+            "wind": {"east_mps": 3.0, "north_mps": -2.0, "lean_rise_mps": 2.5},
+        }
+    )
+    from skysurf.config.scenario import thermal_field_options
+
+    wind = sc.wind_en_mps
+    th = mature_thermal(1, 2000.0, 3000.0, 80.0, 2.0, 1200.0, wind_en_mps=wind)
+    leaned = ThermalField([th], wind, thermal_model_of(sc), **thermal_field_options(sc))
+    upright = ThermalField([th], wind, thermal_model_of(sc))
+    t_s, z_m = 300.0, 600.0
+    ox, oy = 3.0 * 500.0 / 2.5, -2.0 * 500.0 / 2.5  # wind * (z - ground) / rise
+    assert leaned.lean_offset_m(z_m) == pytest.approx((ox, oy))
+    # around the leaned core: the drifted foot (2900, 2400) plus the lean
+    xs = 2900.0 + ox + np.linspace(-150.0, 150.0, 31)
+    ys = np.full_like(xs, 2400.0 + oy)
+    zs = np.full_like(xs, z_m)
+    want = upright.updraft_mps(xs - ox, ys - oy, t_s, zs)
+    assert want.max() > 0.5 and int(np.argmax(want)) == 15  # the leaned core is there
+    assert leaned.updraft_mps(xs, ys, t_s, zs) == pytest.approx(want, abs=1e-12)
+    assert upright.updraft_mps(xs, ys, t_s, zs).max() < 0.5 * want.max()  # not upright
+    for x, w in zip(xs, want, strict=True):
+        rows = leaned.near_rows(float(x), float(ys[0]), t_s, 50.0, z_m)
+        assert leaned.updraft_rows_mps(rows, float(x), float(ys[0]), t_s, z_m) == (
+            pytest.approx(w, abs=1e-12)
+        )
+        assert leaned.updraft_scalar_mps(float(x), float(ys[0]), t_s, z_m) == (
+            pytest.approx(w, abs=1e-12)
+        )
+    # at the ground the core stands at its foot
+    assert leaned.lean_offset_m(100.0) == (0.0, 0.0)

@@ -47,6 +47,9 @@ class ThermalField:
         thermals: Sequence[Thermal],
         wind_en_mps: tuple[float, float] = (0.0, 0.0),
         model: ThermalModel = GEDEON,
+        *,
+        lean_rise_mps: float | None = None,
+        ground_alt_m: float = 0.0,
     ) -> None:
         ordered = sorted(thermals, key=lambda th: (th.birth_s, th.id))
         ids = [th.id for th in ordered]
@@ -58,6 +61,12 @@ class ThermalField:
         self._model = model
         self._far_s = float(model.far_s)
         self._sink = model_sink(model)  # a field-wide term (Allen's environmental sink) or None
+        if lean_rise_mps is not None and not (math.isfinite(lean_rise_mps) and lean_rise_mps > 0):
+            raise ValueError(f"ThermalField.lean_rise_mps must be > 0, got {lean_rise_mps!r}")
+        # lean: the core at height h above ground sits wind * h / lean_rise_mps downwind of
+        # its foot, i.e. the field at (x, y, z) is the unleaned field at (x, y) - that offset
+        self._lean = None if lean_rise_mps is None else 1.0 / float(lean_rise_mps)
+        self._ground_alt_m = float(ground_alt_m)
         self._wind_en_mps = (wind_e, wind_n)
         self._id = np.array(ids, dtype=np.int64)
         self._x0_m = np.array([th.x_m for th in ordered], dtype=float)
@@ -139,6 +148,13 @@ class ThermalField:
             )
         )
 
+    def lean_offset_m(self, z_m: float) -> tuple[float, float]:
+        """How far downwind (east, north) the cores sit at altitude ``z_m`` (0 without lean)."""
+        if self._lean is None:
+            return (0.0, 0.0)
+        k = max(z_m - self._ground_alt_m, 0.0) * self._lean
+        return (self._wind_en_mps[0] * k, self._wind_en_mps[1] * k)
+
     def live(self, t_s: float) -> list[Thermal]:
         """Thermals alive at ``t_s``, in birth order."""
         if not self._cache_lo_s <= t_s < self._cache_hi_s:
@@ -174,6 +190,12 @@ class ThermalField:
     ) -> FloatArray:
         """The sum of the live thermals' updrafts (the live set selected for ``t_s``)."""
         cx, cy, inv_r2, core, birth_over_life, inv_life = self._cache_arrays
+        if self._lean is not None and z_m is not None:
+            h = np.maximum(
+                np.broadcast_to(np.asarray(z_m, dtype=float), x.shape) - self._ground_alt_m, 0.0
+            )
+            x = x - self._wind_en_mps[0] * self._lean * h
+            y = y - self._wind_en_mps[1] * self._lean * h
         amp = core * np.interp(
             t_s * inv_life - birth_over_life, _TAU_KNOTS_FRAC, _TAU_KNOTS_VALUE, 0.0, 0.0
         )
@@ -218,15 +240,23 @@ class ThermalField:
             self._select(t_s)
         return self.updraft_rows_mps(self._cache_rows, x_m, y_m, t_s, z_m)
 
-    def near_rows(self, x_m: float, y_m: float, t_s: float, margin_m: float) -> tuple:
+    def near_rows(
+        self, x_m: float, y_m: float, t_s: float, margin_m: float, z_m: float | None = None
+    ) -> tuple:
         """Live thermals whose updraft can reach within `margin_m` of a point (for a short
         window of `updraft_rows_mps` calls): beyond sqrt(far_s) radii plus the margin a
-        thermal contributes nothing. A thermal born inside the window starts at tau = 0."""
+        thermal contributes nothing. A thermal born inside the window starts at tau = 0.
+        With lean, ``z_m`` places the cores, and the margin grows by the lean a climb or
+        descent over it can add."""
         if not self._cache_lo_s <= t_s < self._cache_hi_s:
             self._select(t_s)
         we, wn = self._wind_en_mps
         x = x_m - we * t_s
         y = y_m - wn * t_s
+        if self._lean is not None and z_m is not None:
+            ex, ey = self.lean_offset_m(z_m)
+            x, y = x - ex, y - ey
+            margin_m += margin_m * math.hypot(we, wn) * self._lean
         return tuple(
             row
             for row in self._cache_rows
@@ -238,12 +268,16 @@ class ThermalField:
     ) -> float:
         """`updraft_at_mps` restricted to `rows` from `near_rows`."""
         we, wn = self._wind_en_mps
+        px, py = x_m, y_m  # where the cores are looked for (leaned)
+        if self._lean is not None and z_m is not None:
+            ex, ey = self.lean_offset_m(z_m)
+            px, py = x_m - ex, y_m - ey
         far_s = self._far_s
         contribution = self._model.contribution_mps
         total = 0.0
         for cx, cy, inv_r2, core, birth, life, _reach in rows:
-            dx = x_m - cx - we * t_s
-            dy = y_m - cy - wn * t_s
+            dx = px - cx - we * t_s
+            dy = py - cy - wn * t_s
             s = (dx * dx + dy * dy) * inv_r2
             if s < far_s:
                 total += contribution(_tau_scalar(t_s - birth, life) * core, s, z_m)
@@ -256,11 +290,12 @@ class ThermalField:
     ) -> float:
         """Plain-Python reference of ``updraft_mps`` at one position (used by tests)."""
         total = 0.0
+        ex, ey = (0.0, 0.0) if z_m is None else self.lean_offset_m(z_m)
         for th in self._thermals:
             if not th.is_alive(t_s):
                 continue
             cx, cy = th.centre_at(t_s, self._wind_en_mps)
-            s = ((x_m - cx) ** 2 + (y_m - cy) ** 2) / th.radius_m**2
+            s = ((x_m - ex - cx) ** 2 + (y_m - ey - cy) ** 2) / th.radius_m**2
             tau = _tau_scalar(t_s - th.birth_s, th.life_s)
             total += self._model.contribution_mps(tau * th.core_mps, s, z_m)
         if self._sink is not None:
