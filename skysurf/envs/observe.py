@@ -2,8 +2,9 @@
 
 Every entry comes from the glider's brain side: its sensed state (through its sensors, never
 the FDM's truth), its variometer, its soaring state and task, its own lift map, the traffic
-it heard, its camera frame and the radio messages it received in the step. Lists are padded
-to the sizes of :class:`skysurf.envs.config.Padding` (column 0 of each row: 1 if the row
+it heard, its camera frame and the radio messages it received in the step. The lists are those of
+the last decision tick (the brain's maps, traffic and inbox change only there), padded to
+the sizes of :class:`skysurf.envs.config.Padding` (column 0 of each row: 1 if the row
 holds something). Infinities (a track's "not circling since") are stored as +-BIG, so that
 every value is finite and a decoder gets them back exactly.
 """
@@ -26,8 +27,8 @@ __all__ = [
     "MAP_FIELDS",
     "SOAR_STATES",
     "TASKS",
+    "Observer",
     "finite",
-    "observation",
     "observation_space",
     "unfinite",
 ]
@@ -118,32 +119,55 @@ def _mission_row(m, sender: int) -> list[float]:
     return [sender, MISSION_FOOTPRINT, m.x_m, m.y_m, m.radius_m, m.t_s]
 
 
-def observation(pilot, sensed: SensedState, inbox, padding, camera_radius_m: float) -> dict:
-    """One glider's observation now: its brain's view and its inbox since the last one."""
-    p = padding
-    live = sorted(pilot.lift_map.live(sensed.t_s), key=lambda fw: -fw[0].strength_mps)
-    cam = inbox.camera
-    targets = list(zip(cam.target_ids, cam.positions, strict=True)) if cam is not None else []
-    return {
-        "own": np.array([finite(float(v)) for v in sensed]),
-        "energy": np.array([pilot.energy.netto_mps, finite(pilot.energy.e_ddot_mps2)]),
-        "state": SOAR_STATES.index(pilot.state),
-        "task": TASKS.index(pilot.task),
-        "lift_map": _rows(
-            p.lift_features,
-            len(MAP_FIELDS),
-            ((f.x_m, f.y_m, f.strength_mps, f.radius_m, w) for f, w in live),
-        ),
-        "traffic": _rows(p.traffic, 1 + len(Track._fields), pilot.traffic),
-        "camera_radius_m": np.array([camera_radius_m]),
-        "camera_targets": _rows(p.targets_in_view, 4, ((i, x, y) for i, (x, y) in targets)),
-        "lift_messages": _rows(
-            p.lift_messages,
-            3 + len(LIFT_FIELDS),
-            ([t_s, *_lift_row(sender, m.feature)] for m, t_s, sender in inbox.lift),
-        ),
-        "mission_messages": _rows(
-            p.mission_messages, 7, (_mission_row(m, sender) for m, sender in inbox.mission)
-        ),
-        "decided": int(inbox.decided),
-    }
+class Observer:
+    """One glider's observations. What only a decision tick changes (the lift map, the
+    traffic, the camera frame, the messages received) is encoded at decision ticks and shared,
+    read-only, by the observations until the next one; the rest is read at every step."""
+
+    def __init__(self, padding):
+        self.padding = padding
+        self._lists: dict[str, np.ndarray] | None = None
+
+    def _encode_lists(self, pilot, t_s: float, inbox) -> dict[str, np.ndarray]:
+        p = self.padding
+        live = sorted(pilot.lift_map.live(t_s), key=lambda fw: -fw[0].strength_mps)
+        cam = inbox.camera
+        targets = list(zip(cam.target_ids, cam.positions, strict=True)) if cam is not None else []
+        out = {
+            "lift_map": _rows(
+                p.lift_features,
+                len(MAP_FIELDS),
+                ((f.x_m, f.y_m, f.strength_mps, f.radius_m, w) for f, w in live),
+            ),
+            "traffic": _rows(p.traffic, 1 + len(Track._fields), pilot.traffic),
+            "camera_targets": _rows(p.targets_in_view, 4, ((i, x, y) for i, (x, y) in targets)),
+            "lift_messages": _rows(
+                p.lift_messages,
+                3 + len(LIFT_FIELDS),
+                ([t_s, *_lift_row(sender, m.feature)] for m, t_s, sender in inbox.lift),
+            ),
+            "mission_messages": _rows(
+                p.mission_messages, 7, (_mission_row(m, sender) for m, sender in inbox.mission)
+            ),
+        }
+        for a in out.values():
+            a.flags.writeable = False
+        return out
+
+    def observe(self, pilot, sensed: SensedState, inbox, camera_radius_m: float) -> dict:
+        """The observation now: the brain's view, and its inbox since the last one."""
+        if self._lists is None or inbox.decided or inbox.lift or inbox.mission:
+            self._lists = self._encode_lists(pilot, sensed.t_s, inbox)
+        own = np.array(sensed, dtype=np.float64)
+        if not np.isfinite(own).all():
+            own = np.array([finite(float(v)) for v in sensed])
+        energy = pilot.energy
+        return {
+            "own": own,
+            "energy": np.array([energy.netto_mps, finite(energy.e_ddot_mps2)]),
+            "state": SOAR_STATES.index(pilot.state),
+            "task": TASKS.index(pilot.task),
+            **self._lists,
+            "camera_radius_m": np.array([camera_radius_m]),
+            "decided": int(inbox.decided),
+        }

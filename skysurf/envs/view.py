@@ -15,7 +15,7 @@ from skysurf.envs.actions import option_callback, to_command
 from skysurf.envs.config import ActionLevel
 from skysurf.envs.episodes import base_scenario, episode_scenario
 from skysurf.envs.inbox import Inbox
-from skysurf.envs.observe import observation
+from skysurf.envs.observe import Observer
 from skysurf.envs.rewards import RewardTracker
 from skysurf.sensors.sensed import StateSensor
 from skysurf.sim.mission import Mission
@@ -48,6 +48,7 @@ class MissionView:
         sc = episode_scenario(self.base, self.path, self.cfg, self.seed)
         self.mission = m = Mission(sc, self.path)
         self.inboxes = [Inbox() for _ in m.runs]
+        self.observers = [Observer(self.cfg.padding) for _ in m.runs]
         for run, inbox in zip(m.runs, self.inboxes, strict=True):
             inbox.fit(run.pilot)
             if self.cfg.sensors is not None:
@@ -102,7 +103,7 @@ class MissionView:
             radius = inbox.camera.radius_m
         else:
             radius = m.camera.radius_m(sensed.alt_m - m.origin.alt_m)
-        return observation(run.pilot, sensed, inbox, self.cfg.padding, radius)
+        return self.observers[index].observe(run.pilot, sensed, inbox, radius)
 
     def reward(self, index: int) -> float:
         tracker = self.rewards[index]

@@ -35,6 +35,7 @@ from skysurf.world.thermals import Thermal, spawn_source_thermals, spawn_thermal
 __all__ = [
     "GliderRun",
     "build_glider",
+    "build_pilot",
     "build_targets",
     "build_thermals",
     "hwh_config",
@@ -150,13 +151,13 @@ def build_targets(sc, region: Polygon, duration_s: float) -> list[Target]:
     return out
 
 
-def hwh_config(sc, g: Glider, polar: PolarModel) -> HwHConfig:
-    """HwH for this airframe: airspeeds from its polar and limits, the turn-rate limit of
-    eq_const5 at the circling bank, horizons and R_safe from the scenario."""
-    so, lim = sc.soaring, g.metadata.limits
+def hwh_config(sc, metadata, polar: PolarModel) -> HwHConfig:
+    """HwH for this airframe (its metadata): airspeeds from its polar and limits, the turn-rate
+    limit of eq_const5 at the circling bank, horizons and R_safe from the scenario."""
+    so, lim = sc.soaring, metadata.limits
     cruise = polar.best_glide_mps
     return HwHConfig.from_bank(
-        bank_max_rad=math.radians(g.metadata.guidance.circling_bank_deg),
+        bank_max_rad=math.radians(metadata.guidance.circling_bank_deg),
         v_min_mps=max(lim.airspeed_min_mps, polar.min_sink_speed_mps),
         v_max_mps=min(lim.airspeed_max_mps, 1.5 * cruise),
         v_cruise_mps=cruise,
@@ -239,15 +240,24 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
     ap = Autopilot(g)
     if ctx.start_gains:
         ap.set_gains(ctx.start_gains)
+    return GliderRun(i, g, ap, build_pilot(ctx, i, g.metadata), tuner=_tuner(sc, name))
+
+
+def build_pilot(ctx: FleetContext, i: int, metadata) -> Pilot:
+    """Glider ``i``'s (0-based) pilot: configured from the scenario and the airframe's
+    metadata, its planner on its own stream ("planner/<name>"). Needs no FDM, so a policy can
+    hold a brain of its own built the same way (skysurf.envs.policies)."""
+    sc = ctx.scenario
+    name = f"glider-{i + 1}"
     cfg = PilotConfig.from_scenario(
         sc,
-        g.metadata,
+        metadata,
         strategy=ctx.strategy,
         guidance_hz=ctx.rates.guidance_hz,
-        hwh=hwh_config(sc, g, ctx.polar) if sc.soaring.hwh else None,
+        hwh=hwh_config(sc, metadata, ctx.polar) if sc.soaring.hwh else None,
         zone_map=ctx.zone_map,
     )
-    pilot = Pilot(
+    return Pilot(
         i + 1,
         cfg,
         ctx.polar,
@@ -258,4 +268,3 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
         turn_direction=1 if i % 2 == 0 else -1,
         pattern=_first_pattern(ctx, name),
     )
-    return GliderRun(i, g, ap, pilot, tuner=_tuner(sc, name))
