@@ -128,6 +128,10 @@ class Pilot:
             self._taken,
         )
         self.traffic: list[Track] = []  # the others' broadcast states, last tick
+        # whether this pilot's commands fly the glider: False while something outside flies
+        # it (a policy of the learning environments); it then senses, follows its route,
+        # decides and keeps its maps and messages, but plans no hops and commands nothing
+        self.flies = True
         self._alt_history: deque[float] = deque(maxlen=int(cfg.thresholds.weak_window_s) + 1)
         self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
@@ -206,12 +210,30 @@ class Pilot:
         return out[::-1]
 
     # ---- guidance (guidance_hz) --------------------------------------------------------
-    def guidance(self, s: SensedState) -> Command:
-        """Sense (vario), track the orbit, and return the autopilot command for this tick."""
+    def guidance(self, s: SensedState) -> Command | None:
+        """Sense (vario), track the orbit, and return the autopilot command for this tick
+        (None while :attr:`flies` is False: the route is followed, nothing is commanded)."""
         self.energy.update(s)
         if self._orbit is not None:
             self._orbit.track(s, self.energy.netto_mps)
+        if not self.flies:
+            self._follow_route(s)
+            return None
         return self._COMMANDS[self.state](self, s)
+
+    def _follow_route(self, s: SensedState) -> None:
+        """What a command of this tick would do to the route: advance it where the command
+        heads for its waypoints (a powered climb, a glide other than to a mapped lift, a
+        searching orbit without its orbit)."""
+        st = self.state
+        heads = st is SoarState.ENGINE or (
+            self._COMMANDS[st] is Pilot._cmd_glide
+            and not (st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None)
+        )
+        if st is SoarState.SEARCHING_ORBIT and self._orbit is None:
+            heads = True
+        if heads:
+            self.route.advance((s.x_m, s.y_m))
 
     def _cmd_engine(self, s: SensedState) -> Command:
         """A powered climb flies on along the route."""
@@ -322,10 +344,16 @@ class Pilot:
         if d is not None:
             self._on_leave(s, d[0])
             self._switch(s, d[0], d[1])
-        self.guard.plan(
-            s, self.state in HEADING_STATES, self.traffic, lambda: self._destination_xy(s)
-        )
+        self._plan_hop(s)
         return self.transitions_since(s.t_s)
+
+    def _plan_hop(self, s: SensedState) -> None:
+        """HwH and the separation check for what is flown next (skipped while another flies
+        the glider: the hop would shape only commands that are not flown)."""
+        if self.flies:
+            self.guard.plan(
+                s, self.state in HEADING_STATES, self.traffic, lambda: self._destination_xy(s)
+            )
 
     def choose(self, s: SensedState, to: SoarState, reason: str) -> list[Transition]:
         """An outside choice of the state to fly, made right after :meth:`decide` (the options
@@ -335,9 +363,7 @@ class Pilot:
             return []
         self._on_leave(s, to)
         self._switch(s, to, reason)
-        self.guard.plan(
-            s, self.state in HEADING_STATES, self.traffic, lambda: self._destination_xy(s)
-        )
+        self._plan_hop(s)
         return self.transitions[-1:]
 
     def _priority_at(self, t_s: float) -> Callable[[], np.ndarray]:

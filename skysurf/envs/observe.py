@@ -121,8 +121,8 @@ def _mission_row(m, sender: int) -> list[float]:
 
 class Observer:
     """One glider's observations. What only a decision tick changes (the lift map, the
-    traffic, the camera frame, the messages received) is encoded at decision ticks and shared,
-    read-only, by the observations until the next one; the rest is read at every step."""
+    traffic, the camera frame, the messages received) is encoded at decision ticks and copied
+    into the observations until the next one; the rest is read at every step."""
 
     def __init__(self, padding):
         self.padding = padding
@@ -167,7 +167,7 @@ class Observer:
             "energy": np.array([energy.netto_mps, finite(energy.e_ddot_mps2)]),
             "state": SOAR_STATES.index(pilot.state),
             "task": TASKS.index(pilot.task),
-            **self._lists,
+            **{k: a.copy() for k, a in self._lists.items()},  # new data on every call
             "camera_radius_m": np.array([camera_radius_m]),
             "decided": int(inbox.decided),
         }

@@ -220,13 +220,15 @@ class Mission:
     def set_command(self, index: int, command: Command | None) -> None:
         """Fly glider ``index`` on ``command`` instead of its pilot's guidance, from now until
         the next call (None hands it back to its pilot). Its pilot still senses at every
-        guidance tick (vario, orbit, route), so its maps and messages go on; only the
-        autopilot's command is replaced. The learning environments act through this."""
+        guidance tick (vario, orbit, route) and decides, so its state, maps and messages go on;
+        it plans no hops and commands nothing meanwhile (:attr:`Pilot.flies`). The learning
+        environments act through this."""
+        gr = self.runs[index]
+        gr.pilot.flies = command is None
         if command is None:
             self._commands.pop(index, None)
             return
         self._commands[index] = command
-        gr = self.runs[index]
         if self._wall0 is not None and gr.status == "ok":
             gr.apply(command)
 

@@ -67,7 +67,6 @@ def test_padding_cuts_and_marks_rows():
     assert obs["traffic"].shape == (3, 12)
     assert obs["traffic"][:, 0].tolist() == [1.0, 1.0, 1.0]
     assert brains.traffic(obs) == tracks[:3]
-    assert not obs["traffic"].flags.writeable
 
 
 def test_a_pilot_command_round_trips_through_the_setpoints_action():
