@@ -130,3 +130,21 @@ def test_no_observation_or_info_carries_the_truth():
         obs, _, term, trunc, info = env.step({**circle, "airspeed_mps": [14.0]})
         assert not (term or trunc)
     assert math.isclose(info["t_s"], 30.0)
+
+
+def test_an_option_overrides_the_state_machine_at_the_next_decision():
+    from skysurf.agent.states import CIRCLING, NAVIGATION
+    from skysurf.envs.actions import OPTIONS
+    from skysurf.envs.observe import SOAR_STATES
+
+    env = GliderEnv(thermal_episode=True, action="options")
+    obs, _ = env.reset(seed=4)
+    for _ in range(60):  # Alg. 1 alone meets the thermal and circles
+        if SOAR_STATES[obs["state"]] in CIRCLING:
+            break
+        obs, *_ = env.step(OPTIONS.index("none"))
+    assert SOAR_STATES[obs["state"]] in CIRCLING
+    obs, *_ = env.step(OPTIONS.index("leave"))
+    assert SOAR_STATES[obs["state"]] in NAVIGATION
+    reasons = [e.reason for e in env.mission.recorder.events if e.kind == "state"]
+    assert reasons[-1] == "option leave"
