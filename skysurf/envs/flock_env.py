@@ -71,8 +71,7 @@ class FlockEnv(ParallelEnv):
         obs, rewards, terms, truncs, infos = {}, {}, {}, {}, {}
         for a in self.agents:
             i = idx[a]
-            obs[a], rewards[a], infos[a] = view.observe(i), view.reward(i), view.info(i)
-            terms[a], truncs[a] = view.ended(i)
+            obs[a], rewards[a], terms[a], truncs[a], infos[a] = view.outcome(i)
         self.agents = [a for a in self.agents if not (terms[a] or truncs[a])]
         return obs, rewards, terms, truncs, infos
 

@@ -55,8 +55,7 @@ class GliderEnv(gym.Env):
             raise RuntimeError("reset() the environment before step()")
         view.act(0, action)
         view.advance()
-        terminated, truncated = view.ended(0)
-        return view.observe(0), view.reward(0), terminated, truncated, view.info(0)
+        return view.outcome(0)
 
     @property
     def mission(self):

@@ -28,14 +28,15 @@ class RewardTracker:
     targets: int = 0
     t_s: float = 0.0
 
-    def start(self, run, t_s: float) -> None:
-        s = run.glider.state()
+    def start(self, run, t_s: float, truth=None) -> None:
+        s = truth if truth is not None else run.glider.state()
         self.alt_m, self.battery_used_wh = s.alt_m, s.battery_used_wh
         self.targets, self.t_s = len(run.targets_seen), t_s
 
-    def terms(self, run, t_s: float) -> dict[str, float]:
-        """The unweighted terms over the step that ended at ``t_s``, and start the next."""
-        s = run.glider.state()
+    def terms(self, run, t_s: float, truth=None) -> dict[str, float]:
+        """The unweighted terms over the step that ended at ``t_s`` (``truth``: the glider's
+        FDM state then, if already read), and start the next."""
+        s = truth if truth is not None else run.glider.state()
         dt_s = t_s - self.t_s
         d_alt = s.alt_m - self.alt_m
         b_wh = s.battery_used_wh - self.battery_used_wh
@@ -50,7 +51,7 @@ class RewardTracker:
             "f2_h": dt_s / 3600.0 if flying else 0.0,
             "f3_wh": f3,
         }
-        self.start(run, t_s)
+        self.start(run, t_s, s)
         return out
 
     def reward(self, terms: dict[str, float]) -> float:

@@ -95,9 +95,10 @@ class MissionView:
     def live(self, index: int) -> bool:
         return self.mission.runs[index].status == "ok"
 
-    def observe(self, index: int) -> dict:
+    def observe(self, index: int, truth=None) -> dict:
+        """Glider ``index``'s observation now (``truth``: its FDM's state, if already read)."""
         m, run = self.mission, self.mission.runs[index]
-        sensed = run.sensed()
+        sensed = run.sensor.sense(truth if truth is not None else run.glider.state())
         inbox = self.inboxes[index]
         if inbox.camera is not None:  # the camera frame's own footprint
             radius = inbox.camera.radius_m
@@ -105,9 +106,16 @@ class MissionView:
             radius = m.camera.radius_m(sensed.alt_m - m.origin.alt_m)
         return self.observers[index].observe(run.pilot, sensed, inbox, radius)
 
-    def reward(self, index: int) -> float:
-        tracker = self.rewards[index]
-        return tracker.reward(tracker.terms(self.mission.runs[index], self.t_s))
+    def reward(self, index: int, truth=None) -> float:
+        tracker, run = self.rewards[index], self.mission.runs[index]
+        return tracker.reward(tracker.terms(run, self.t_s, truth))
+
+    def outcome(self, index: int) -> tuple:
+        """(observation, reward, terminated, truncated, info) of glider ``index`` after a
+        step, its FDM's state read once."""
+        truth = self.mission.runs[index].glider.state()
+        obs, reward = self.observe(index, truth), self.reward(index, truth)
+        return (obs, reward, *self.ended(index), self.info(index))
 
     def ended(self, index: int) -> tuple[bool, bool]:
         """(terminated, truncated): its mission ended (battery reserve, divergence, loss), or
