@@ -158,6 +158,20 @@ METRICS: dict[str, MetricSpec] = {
             _col("thermal_climb_s", 1.0 / 60.0),
         ),
         MetricSpec(
+            "thermal_gain_m",
+            "Height gained in thermals per glider",
+            "m",
+            Level.GLIDER,
+            _col("thermal_gain_m"),
+        ),
+        MetricSpec(
+            "strong_climb_min",
+            "Time at a 30 s mean climb >= w_c_min per glider",
+            "min",
+            Level.GLIDER,
+            _col("strong_climb_s", 1.0 / 60.0),
+        ),
+        MetricSpec(
             "motor_min", "Motor on per glider", "min", Level.GLIDER, _col("engine_s", 1.0 / 60.0)
         ),
         MetricSpec(
@@ -247,6 +261,13 @@ CAMPAIGN_FIGURES: tuple[CampaignFigure, ...] = (
         ("thermal_climb_min", "motor_min"),
         "Minutes of thermal climb and of motor run per glider, one value per glider-mission"
         " (over gliders and seeds)." + _BOX_NOTE,
+    ),
+    CampaignFigure(
+        "box_honest_climb",
+        "Height gained and strong climb",
+        ("thermal_gain_m", "strong_climb_min"),
+        "Height gained in thermals (net gain of each soaring episode) and minutes at a 30 s"
+        " mean climb of at least w_c_min, per glider-mission (over gliders and seeds)." + _BOX_NOTE,
     ),
     CampaignFigure(
         "box_updrafts",

@@ -97,14 +97,29 @@ def _glider_frame(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     return g
 
 
+MOTOR = ("motor_pct_mean",)
+
+
+def _optional(g: pd.DataFrame, col: str) -> pd.Series:
+    """A glider figure that older run folders lack: NaN where unmeasured."""
+    if col not in g:
+        return pd.Series(float("nan"), index=g.index)
+    return pd.to_numeric(g[col], errors="coerce").astype(float)
+
+
 def flight_time_table(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
     """Thermal-climb and motor time per glider: minutes and % of the mission, mean (min-max)
-    over the gliders and seeds of each (strategy, fleet size)."""
+    over the gliders and seeds of each (strategy, fleet size). Beside the paper-era climb
+    time (any positive vertical speed while soaring), the honest figures: the height gained
+    in thermals (m) and the % of the mission at a 30 s mean climb of at least w_c_min."""
     spec = {
         "n_runs": ("run_id", "nunique"),
         "n_glider_missions": ("run_id", "size"),
+        **_mmm("airborne_h", "airborne_h"),
         **_mmm("climb_min", "climb_min"),
         **_mmm("climb_pct", "climb_pct"),
+        **_mmm("gain_m", "gain_m"),
+        **_mmm("strong_pct", "strong_pct"),
         **_mmm("motor_min", "motor_min"),
         **_mmm("motor_pct", "motor_pct"),
     }
@@ -112,10 +127,13 @@ def flight_time_table(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame
     if g.empty:
         return _empty(spec)
     g = g.assign(
+        airborne_h=_optional(g, "airborne_s") / 3600.0,
         climb_min=g["thermal_climb_s"] / 60.0,
         motor_min=g["engine_s"] / 60.0,
         climb_pct=100.0 * g["thermal_climb_s"] / g["duration_s"],
         motor_pct=100.0 * g["engine_s"] / g["duration_s"],
+        gain_m=_optional(g, "thermal_gain_m"),
+        strong_pct=100.0 * _optional(g, "strong_climb_s") / g["duration_s"],
     )
     return _agg(g, spec)
 
@@ -358,14 +376,19 @@ def summary_frame(runs: pd.DataFrame, gliders: pd.DataFrame) -> pd.DataFrame:
             "targets": ("targets_detected_unique", "mean"),
         },
     )
-    ft = flight_time_table(runs, gliders)[[*KEY, "climb_pct_mean", "motor_pct_mean"]]
+    ft = flight_time_table(runs, gliders)[
+        [*KEY, "airborne_h_mean", "climb_pct_mean", "gain_m_mean", "strong_pct_mean", *MOTOR]
+    ]
     bt = battery_table(runs, gliders)[[*KEY, "remaining_pct_mean"]]
     out = counts
     for part in (figures, ft, bt):
         out = out.merge(part, on=KEY, how="left")
     out = out.rename(
         columns={
+            "airborne_h_mean": "airborne_h",
             "climb_pct_mean": "climb_%",
+            "gain_m_mean": "gain_m",
+            "strong_pct_mean": "strong_%",
             "motor_pct_mean": "motor_%",
             "remaining_pct_mean": "batt_left_%",
         }

@@ -2,11 +2,13 @@
 
 from __future__ import annotations
 
-SCHEMA_VERSION = 2
+SCHEMA_VERSION = 3
 """Version of the run-folder schema written by this skysurf (manifest.json, summary.json).
 
 Version 1 is every folder written before the key existed (no ``schema_version``): the same
 files and columns; it is read through an explicit upgrade (:mod:`skysurf.runfolder.summary`).
+Version 3 adds each glider's honest climb figures (``thermal_gain_m``, ``strong_climb_s``) to
+the summary; a version 2 folder reads them as None.
 """
 
 SCENARIO = "scenario.toml"

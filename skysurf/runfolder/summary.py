@@ -38,6 +38,9 @@ class GliderSummary:
     updrafts_detected: int
     updrafts_exploited: int
     targets_detected_unique: int
+    # the honest climb figures (skysurf.runfolder.climb); None in folders of schema 2
+    thermal_gain_m: float | None = None
+    strong_climb_s: float | None = None
 
 
 @dataclass(frozen=True)
@@ -157,7 +160,20 @@ def _v1_to_v2(doc: dict[str, Any]) -> dict[str, Any]:
     return {_KEY: 2, **doc}
 
 
-_UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _v1_to_v2}
+def _v2_to_v3(doc: dict[str, Any]) -> dict[str, Any]:
+    """Version 3 adds the honest climb figures per glider; a version 2 folder did not
+    measure them, so they read as None (recompute them from its telemetry if needed)."""
+    out = {**doc, _KEY: 3}
+    gliders = doc.get("gliders")
+    if isinstance(gliders, list):
+        out["gliders"] = [
+            {"thermal_gain_m": None, "strong_climb_s": None, **g} if isinstance(g, dict) else g
+            for g in gliders
+        ]
+    return out
+
+
+_UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _v1_to_v2, 2: _v2_to_v3}
 """version -> the function that turns a document of that version into the next one."""
 
 

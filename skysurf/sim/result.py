@@ -8,6 +8,7 @@ from typing import TYPE_CHECKING
 
 from skysurf.cooperation.strategies import LiftSource
 from skysurf.runfolder import names
+from skysurf.runfolder.climb import strong_climb_s, thermal_gain_m
 from skysurf.runfolder.rows import TelemetryRow, WorldRow, frame
 from skysurf.runfolder.summary import GliderSummary, Summary
 
@@ -36,7 +37,7 @@ def world_rows(m: Mission) -> list[WorldRow]:
     ] + [WorldRow(t.id, "target", t.x_m, t.y_m, 0.0, 0.0, t.birth_s, t.life_s) for t in m.targets]
 
 
-def glider_summary(gr: GliderRun, tel) -> GliderSummary:
+def glider_summary(gr: GliderRun, tel, w_c_min_mps: float, dt_s: float) -> GliderSummary:
     sub = tel[tel.glider_id == gr.id]
     last = sub.iloc[-1] if len(sub) else None
     return GliderSummary(
@@ -51,6 +52,8 @@ def glider_summary(gr: GliderRun, tel) -> GliderSummary:
         updrafts_detected=len(gr.updrafts_detected),
         updrafts_exploited=len(gr.updrafts_exploited),
         targets_detected_unique=len(gr.targets_seen),
+        thermal_gain_m=thermal_gain_m(sub),
+        strong_climb_s=strong_climb_s(sub, w_c_min_mps, dt_s),
     )
 
 
@@ -75,7 +78,7 @@ def mission_result(m: Mission, wall_s: float) -> MissionResult:
     so = m.scenario.soaring
     dt_s = 1.0 / m.rates.decision_hz  # F1-F3 sum over the decision ticks
     det = frames[names.table_name(names.DETECTIONS)]
-    gliders = tuple(glider_summary(gr, tel) for gr in m.runs)
+    gliders = tuple(glider_summary(gr, tel, so.w_c_min_mps, dt_s) for gr in m.runs)
     statuses = {g.status for g in gliders}
     summary = Summary(
         status="degraded" if {"diverged", "lost"} & statuses else "ok",

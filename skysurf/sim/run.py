@@ -93,18 +93,25 @@ def write_run(mission, result, out_dir: Path, scenario_toml: str, started: datet
     return out_dir
 
 
+def _num(value: float | None, scale: float, width: int, digits: int) -> str:
+    """A figure for the table, or a dash where a (schema 2) folder did not measure it."""
+    return f"{'-':>{width}}" if value is None else f"{value * scale:{width}.{digits}f}"
+
+
 def summary_table(summary: Summary) -> str:
     """The per-glider table printed at the end of a run (and pasted in the README)."""
     head = (
         f"{'glider':>6} {'status':>15} {'airborne_min':>12} {'climb_min':>9} "
-        f"{'motor_min':>9} {'batt_used_Wh':>12} {'batt_left_%':>11} {'upd_det':>7} "
+        f"{'gain_m':>7} {'strong_min':>10} {'motor_min':>9} {'batt_used_Wh':>12} "
+        f"{'batt_left_%':>11} {'upd_det':>7} "
         f"{'upd_expl':>8} {'targets':>7}"
     )
     lines = [head]
     for g in summary.gliders:
         lines.append(
             f"{g.id:>6} {g.status:>15} {g.airborne_s / 60:12.1f} "
-            f"{g.thermal_climb_s / 60:9.1f} {g.engine_s / 60:9.1f} "
+            f"{g.thermal_climb_s / 60:9.1f} {_num(g.thermal_gain_m, 1.0, 7, 0)} "
+            f"{_num(g.strong_climb_s, 1 / 60, 10, 1)} {g.engine_s / 60:9.1f} "
             f"{g.battery_used_wh:12.2f} {100 * g.battery_remaining_frac:11.1f} "
             f"{g.updrafts_detected:7d} {g.updrafts_exploited:8d} "
             f"{g.targets_detected_unique:7d}"

@@ -142,13 +142,14 @@ def test_report_md_ties_the_figures_to_the_summary(reported):
     for word in ("updrafts spawned", "updrafts exploited", "targets detected", "seed"):
         assert word in md
     # one row per glider, with its unique targets and battery left
-    rows = [ln for ln in md.splitlines() if ln.startswith("| ") and ln.count("|") == 12]
+    rows = [ln for ln in md.splitlines() if ln.startswith("| ") and ln.count("|") == 14]
     assert len(rows) == 1 + s["n_gliders"]
     for g, row in zip(s["gliders"], rows[1:], strict=True):
         cells = [c.strip() for c in row.strip("|").split("|")]
         assert cells[0] == str(g["id"])
         assert cells[-1] == str(g["targets_detected_unique"])
-        assert cells[7] == f"{100 * g['battery_remaining_frac']:.1f}"
+        assert cells[9] == f"{100 * g['battery_remaining_frac']:.1f}"
+        assert cells[5] == f"{g['thermal_gain_m']:.0f}"
 
 
 class _Collect(HTMLParser):

@@ -50,8 +50,15 @@ def test_the_installed_skysurf_run_flies_the_default_from_anywhere(tmp_path):
         assert scenarios == package.parent / "scenarios"
     assert (scenarios / "paper.toml").is_file()
 
+    # the bundled default, flown for 6 minutes of its hour (the whole hour costs a minute of
+    # CI for no more coverage: fresh-check flies it whole, from the README)
     done = subprocess.run(
-        [str(exe), "run"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=900
+        [str(exe), "run", "--duration-h", "0.1"],
+        cwd=tmp_path,
+        env=env,
+        capture_output=True,
+        text=True,
+        timeout=900,
     )
     assert done.returncode == 0, done.stderr[-2000:]
     lines = [x for x in done.stdout.splitlines() if x.startswith("run folder: ")]
@@ -64,12 +71,12 @@ def test_the_installed_skysurf_run_flies_the_default_from_anywhere(tmp_path):
     summary = run.summary
     assert summary.schema_version == names.SCHEMA_VERSION
     assert summary.status == "ok" and summary.scenario == "default"
-    assert summary.n_gliders == 4 and summary.duration_s == pytest.approx(3600.0)
+    assert summary.n_gliders == 4 and summary.duration_s == pytest.approx(360.0)
     assert [g.status for g in summary.gliders] == ["ok"] * 4
     assert Path(run.manifest["aircraft"]) == aircraft / "phoenix2400"
     assert run.manifest["aircraft_sha256"]
     assert run.scenario.gliders.count == 4
     tel = run.telemetry
     assert sorted(tel.glider_id.unique()) == [1, 2, 3, 4]
-    assert tel.t_s.max() == pytest.approx(3600.0)
+    assert tel.t_s.max() == pytest.approx(360.0)
     assert not run.world.empty and not run.events.empty
