@@ -52,6 +52,9 @@ class PilotConfig:
     zone_margin_m: float = 60.0  # waypoints and circles keep this far from a zone (2 R_safe)
     hwh: HwHConfig | None = None  # the HwH planner between waypoints (None: fly straight)
     zone_map: ZoneMap | None = None  # the same zones for HwH's queries
+    fleet_size: int = 1  # gliders at the start (a formation's lanes)
+    airspeed_min_mps: float = 0.0  # the airframe's lowest commanded airspeed
+    status_period_s: float = 30.0  # a glider climbing reports its thermal this often
 
     @classmethod
     def from_scenario(
@@ -86,4 +89,6 @@ class PilotConfig:
             no_fly=tuple(z.polygon for z in sc.no_fly),
             hwh=hwh,
             zone_map=zone_map,
+            fleet_size=sc.gliders.count,
+            airspeed_min_mps=airframe.limits.airspeed_min_mps,
         )

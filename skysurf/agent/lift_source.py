@@ -31,8 +31,12 @@ LIFT_CRITERIA = (
     Criterion("map_confidence", benefit=True),
 )
 
-Blocked = Callable[[float, float, float, float], bool]  # x, y, radius, altitude
-Taken = Callable[[float, float, float], "Track | None"]  # x, y, altitude
+STACK_JUDGED_M = 300.0  # with stack_at_arrival: closer than this, a taken lift is dropped
+LIFE_CRITERION = Criterion("life_margin_s", benefit=True)  # with LiftRules.remaining_life
+
+# x, y, radius, altitude (at arrival), seconds until arrival
+Blocked = Callable[[float, float, float, float, float], bool]
+Taken = Callable[[float, float, float, float], "Track | None"]  # x, y, altitude, lead s
 
 
 @dataclass(frozen=True)
@@ -75,6 +79,16 @@ class MappedLift:
         self.taken = taken
         self.taken_by: int | None = None  # who circles at the lift this glider gave up
         self.last_choice = None  # the last local decision between several lifts
+        self.rules = strategy.lift_rules
+        v = polar.best_glide_mps
+        self.glide_ratio = v / max(polar.sink_mps_at(v, 0.0), 1e-6)
+
+    def _arrival(self, s: SensedState, d_m: float) -> tuple[float, float]:
+        """(height, seconds) at which this glider would reach a lift ``d_m`` away: now, for
+        the paper's rules; at best glide in still air, with ``stack_at_arrival``."""
+        if not self.rules.stack_at_arrival:
+            return s.alt_m, 0.0
+        return s.alt_m - d_m / self.glide_ratio, d_m / self.polar.best_glide_mps
 
     def find(self, s: SensedState, going: bool, target_id: int | None) -> LiftFix | None:
         """The lift flown to while `going` (dropped once faded or taken), or else the best
@@ -85,17 +99,32 @@ class MappedLift:
             f = self.lift_map.get(target_id)
             if f is None or self.lift_map.weight(f, s.t_s) <= 0.0:
                 return None
-            taken = self.taken(f.x_m, f.y_m, s.alt_m)
+            d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
+            # stacking on arrival: the heights of the circlers then are a forecast (their
+            # vario swings round a circle), so a glider on its way keeps going until it is
+            # close enough to judge the stack as it is
+            far = self.rules.stack_at_arrival and d > STACK_JUDGED_M
+            taken = None if far else self.taken(f.x_m, f.y_m, s.alt_m, 0.0)
             if taken is not None:
                 self.taken_by = taken.glider_id
                 return None
-            d = distance_m((s.x_m, s.y_m), (f.x_m, f.y_m))
             return LiftFix(d, d <= th.arrive_m, target_id)
-        cands = self.lift_map.candidates(s.x_m, s.y_m, s.t_s, th.delta_map_m, th.delta_l_s)
-        cands = [c for c in cands if not self.blocked(c[0].x_m, c[0].y_m, c[0].radius_m, s.alt_m)]
+        cands = self.lift_map.candidates(
+            s.x_m,
+            s.y_m,
+            s.t_s,
+            th.delta_map_m,
+            th.delta_l_s,
+            own_entries_only=self.rules.holdoff_own_entries_only,
+        )
+        cands = [
+            c
+            for c in cands
+            if not self.blocked(c[0].x_m, c[0].y_m, c[0].radius_m, *self._arrival(s, c[1]))
+        ]
         if cands:  # the strategy's go / no-go rule
             accepts = self.strategy.accepts_lift
-            ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th)
+            ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th, self.glide_ratio)
             cands = [c for c in cands if accepts(self._candidate(c, s.t_s), ctx)]
         if not cands:
             return None
@@ -106,8 +135,9 @@ class MappedLift:
     def _candidate(self, cand, t_s: float) -> LiftCandidate:
         """A map query's answer (feature, distance, weight) as the go / no-go rule's."""
         f, d, _w = cand
+        remaining = self.lift_map.remaining_s(f, t_s) if self.rules.remaining_life else None
         return LiftCandidate(
-            f.x_m, f.y_m, f.radius_m, d, self.lift_map.expected_strength_mps(f, t_s)
+            f.x_m, f.y_m, f.radius_m, d, self.lift_map.expected_strength_mps(f, t_s), remaining
         )
 
     def _choose(self, cands, t_s: float) -> int:
@@ -115,11 +145,17 @@ class MappedLift:
         expected strength, map confidence), the nearest as the status quo, Xi_1..Xi_5."""
         from skysurf.cooperation.decision import DecisionMatrix, choose
 
-        rows = [
-            (d, self.lift_map.expected_strength_mps(f, t_s), w) for f, d, w in cands[:LIFT_CHOICES]
-        ]
+        lm, v = self.lift_map, self.polar.best_glide_mps
+        rows = [(d, lm.expected_strength_mps(f, t_s), w) for f, d, w in cands[:LIFT_CHOICES]]
+        criteria = LIFT_CRITERIA
+        if self.rules.remaining_life:  # the margin of its life over the time to get there
+            criteria = (*LIFT_CRITERIA, LIFE_CRITERION)
+            rows = [
+                (*row, lm.remaining_s(f, t_s) - d / v)
+                for row, (f, d, _w) in zip(rows, cands, strict=False)
+            ]
         matrix = DecisionMatrix(
-            tuple(f"lift {f.id}" for f, _, _ in cands[:LIFT_CHOICES]), LIFT_CRITERIA, rows, 0
+            tuple(f"lift {f.id}" for f, _, _ in cands[:LIFT_CHOICES]), criteria, rows, 0
         )
         self.last_choice = choose(matrix)
         return self.last_choice.index
@@ -154,7 +190,7 @@ class TruthLift:
             d = distance_m((s.x_m, s.y_m), (x, y))
             if not accepts(LiftCandidate(x, y, radius, d, strength, remaining), ctx):
                 continue
-            if self.blocked(x, y, radius, s.alt_m):
+            if self.blocked(x, y, radius, s.alt_m, 0.0):
                 continue
             if strength > best_w:
                 best, best_d, best_w = (x, y, radius, strength), d, strength

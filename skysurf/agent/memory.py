@@ -10,7 +10,13 @@ from __future__ import annotations
 import numpy as np
 
 from skysurf.agent.config import PilotConfig
-from skysurf.agent.messages import FootprintMessage, LiftMessage, TargetMessage
+from skysurf.agent.messages import (
+    FootprintMessage,
+    LiftBroadcast,
+    LiftMessage,
+    LiftStatusMessage,
+    TargetMessage,
+)
 from skysurf.cooperation.strategies import MessageKind, Strategy
 from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
@@ -36,11 +42,13 @@ class MissionMemory:
         self.tau_t_s = tau_t_s  # a target is monitored for tau_t after its first detection
         self.delta_t_s = delta_t_s  # and its map entry is refreshed at most every delta_t
         self.grid = Grid(bounds, grid_cell_m)
-        self.lift_map = LiftMap(c_max_s=c_max_s)
+        self.lift_map = LiftMap(c_max_s=c_max_s, status_life_s=strategy.lift_rules.status_life_s)
         self.lift_prob = LiftProbabilityGrid(self.grid)
         self.mission_map = MissionMap(self.grid)
         self.target_times: dict[int, tuple[float, float]] = {}  # first sighting, last update
         self._lift_out: list[int] = []  # lift feature ids to share at the next decision tick
+        self._status_out: list[LiftStatusMessage] = []
+        self.gone_by: dict[int, str] = {}  # feature id -> the glider that reported it gone
         self._mission_out: list[MissionMessage] = []
 
     @classmethod
@@ -113,20 +121,43 @@ class MissionMemory:
             self.share_lift(fid)  # the climb's measured strength
         return fid
 
-    def take_lift_messages(self) -> list[LiftMessage]:
-        """The queued lift features as they are now, each once (the queue is emptied)."""
-        out = [
+    def report_status(
+        self, x_m: float, y_m: float, strength_mps: float, going: bool, t_s: float
+    ) -> None:
+        """The state of the thermal this glider circles in (or found gone): into its own map
+        and, if the strategy shares LIFT_STATUS, queued for the others."""
+        if MessageKind.LIFT_STATUS not in self.strategy.shares:
+            return
+        self.lift_map.apply_status(x_m, y_m, strength_mps, going, t_s)
+        self._status_out.append(LiftStatusMessage(x_m, y_m, strength_mps, going, t_s))
+
+    def take_lift_messages(self) -> list[LiftBroadcast]:
+        """The queued lift features as they are now, each once, then the status reports
+        (the queues are emptied)."""
+        out: list[LiftBroadcast] = [
             LiftMessage(f) for fid in dict.fromkeys(self._lift_out) if (f := self.lift_map.get(fid))
         ]
+        out.extend(self._status_out)
         self._lift_out.clear()
+        self._status_out = []
         return out
 
-    def receive_lift(self, message: LiftMessage, t_s: float, sender: int) -> None:
-        """A lift feature another glider shared, merged into this glider's own map."""
-        if self.strategy.keeps_maps:
-            f = message.feature
-            self.lift_map.add_feature(f, t_s, sender=str(sender))
-            self.lift_prob.record_lift(f.x_m, f.y_m, t_s)
+    def receive_lift(self, message: LiftBroadcast, t_s: float, sender: int) -> None:
+        """A lift feature another glider shared, merged into this glider's own map, or its
+        status report of a thermal (which may drop the feature: "gone")."""
+        if not self.strategy.keeps_maps:
+            return
+        if isinstance(message, LiftStatusMessage):
+            m = message
+            fid = self.lift_map.apply_status(
+                m.x_m, m.y_m, m.strength_mps, m.going, m.t_s, sender=str(sender)
+            )
+            if fid is not None and not m.going:
+                self.gone_by[fid] = str(sender)
+            return
+        f = message.feature
+        self.lift_map.add_feature(f, t_s, sender=str(sender))
+        self.lift_prob.record_lift(f.x_m, f.y_m, t_s)
 
     # ---- targets and coverage ------------------------------------------------------
     def sense_targets(self, s: SensedState, camera) -> None:

@@ -13,7 +13,14 @@ from typing import ClassVar
 from skysurf.cooperation.strategies import MessageKind
 from skysurf.maps.lift import LiftFeature
 
-__all__ = ["FootprintMessage", "LiftMessage", "Message", "TargetMessage"]
+__all__ = [
+    "FootprintMessage",
+    "LiftBroadcast",
+    "LiftMessage",
+    "LiftStatusMessage",
+    "Message",
+    "TargetMessage",
+]
 
 
 @dataclass(frozen=True)
@@ -46,4 +53,18 @@ class FootprintMessage:
     t_s: float
 
 
-Message = LiftMessage | TargetMessage | FootprintMessage
+@dataclass(frozen=True)
+class LiftStatusMessage:
+    """A thermal's state as the glider circling in it finds it (beyond the paper): the climb
+    there now and whether it still goes, or is gone (died, or nothing found where mapped)."""
+
+    kind: ClassVar[MessageKind] = MessageKind.LIFT_STATUS
+    x_m: float
+    y_m: float
+    strength_mps: float
+    going: bool
+    t_s: float
+
+
+LiftBroadcast = LiftMessage | LiftStatusMessage
+Message = LiftMessage | LiftStatusMessage | TargetMessage | FootprintMessage

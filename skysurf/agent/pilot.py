@@ -28,7 +28,7 @@ from skysurf.agent.config import PilotConfig
 from skysurf.agent.energy import EnergySensor
 from skysurf.agent.lift_source import lift_source_for
 from skysurf.agent.memory import MissionMemory, MissionMessage
-from skysurf.agent.messages import LiftMessage
+from skysurf.agent.messages import LiftBroadcast
 from skysurf.agent.orbit import Orbit, orbit_heading
 from skysurf.agent.rules import Situation, next_state
 from skysurf.agent.separation import SeparationGuard, Zones, turn_rate_rad_s
@@ -136,6 +136,7 @@ class Pilot:
         self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
         self._core_radius_m = cfg.thermal_radius_guess_m
+        self._status_s = -math.inf  # the last LIFT_STATUS report of the thermal climbed in
         self._inside = region.buffer(-cfg.roi_margin_m) if cfg.roi_margin_m else region
         self._well_inside = region.buffer(-cfg.roi_safe_margin_m)
         prepare(self._inside)
@@ -290,8 +291,14 @@ class Pilot:
             target = self.route.target or self._centroid
         if hop:
             return _heading_command(FlightMode.GLIDE, hop.airspeed_mps, hop.heading_rad)
+        cfg = self.cfg
         ctx = SpeedContext(
-            st, s.alt_m, self.energy.netto_mps, self.cfg.macready_mps, self.cfg.thresholds
+            st,
+            s.alt_m,
+            self.energy.netto_mps,
+            cfg.macready_mps,
+            cfg.thresholds,
+            cfg.airspeed_min_mps,
         )
         v = self.strategy.search_airspeed_mps(self.polar, ctx)
         return _heading_command(FlightMode.GLIDE, v, bearing_rad(pos, target))
@@ -335,15 +342,20 @@ class Pilot:
             and sit.mapped_lift_dist_m is None
         ):
             taken_by = self.lift_source.taken_by
+            gone_by = self.memory.gone_by.get(self._target_feature)
             d = (
                 tasking.navigation_state(),
                 f"mapped lift taken by glider {taken_by} (no room to stack)"
                 if taken_by is not None
+                else f"mapped lift reported gone by glider {gone_by}"
+                if gone_by is not None
                 else "mapped lift faded from the map",
             )
         if d is not None:
             self._on_leave(s, d[0])
             self._switch(s, d[0], d[1])
+        elif self.state is SoarState.EXPLOIT:
+            self._report_climb(s)
         self._plan_hop(s)
         return self.transitions_since(s.t_s)
 
@@ -463,16 +475,31 @@ class Pilot:
             self._core_radius_m = fix.core_radius_m
         return fix.distance_m, fix.arrived
 
-    def _lift_blocked(self, x_m: float, y_m: float, radius_m: float, alt_m: float) -> bool:
+    def _lift_blocked(
+        self, x_m: float, y_m: float, radius_m: float, alt_m: float, lead_s: float = 0.0
+    ) -> bool:
         """A lift no glider should head for: it cannot be circled clear of the zones, or
         another glider circles there within the stacking band of this height (no room)."""
         if self._circle_reaches_zone(x_m, y_m, radius_m):
             return True
-        return bool(self.traffic) and self._taken(x_m, y_m, alt_m) is not None
+        return bool(self.traffic) and self._taken(x_m, y_m, alt_m, lead_s) is not None
 
-    def _taken(self, x_m: float, y_m: float, alt_m: float) -> Track | None:
-        """The glider circling at this lift within the stacking band, if any."""
-        return crowded_circling(self.id, (x_m, y_m, alt_m), self.traffic, self.cfg.stacking)
+    def _taken(self, x_m: float, y_m: float, alt_m: float, lead_s: float = 0.0) -> Track | None:
+        """The glider circling at this lift within the stacking band of ``alt_m``, if any;
+        with ``lead_s``, as the circlers will be then (each climbing at its vertical speed)."""
+        traffic = self.traffic
+        if lead_s > 0.0:
+            traffic = [r._replace(z_m=r.z_m + r.climb_mps * lead_s) for r in traffic if r.circling]
+        return crowded_circling(self.id, (x_m, y_m, alt_m), traffic, self.cfg.stacking)
+
+    def _report_climb(self, s: SensedState) -> None:
+        """While climbing, report the thermal every status period ("still going", with the
+        climb over the weak-lift window) once that window is full."""
+        climb, full = self._climb_avg()
+        due = s.t_s - self._status_s >= self.cfg.status_period_s
+        if full and due and s.t_s - self.state_since_s >= self.cfg.thresholds.weak_window_s:
+            self._status_s = s.t_s
+            self.memory.report_status(s.x_m, s.y_m, climb, climb >= 0.0, s.t_s)
 
     def set_truth(self, thermals: tuple) -> None:
         """Oracle only: every live thermal as (x_m, y_m, radius_m, strength_mps, remaining_s)."""
@@ -493,14 +520,21 @@ class Pilot:
             if fid is not None and kept:
                 self._target_feature = fid
         if self.state is SoarState.EXPLOIT:
-            climb, _ = self._climb_avg()
+            climb, full = self._climb_avg()
             self._target_feature = memory.climb_done(
                 self._target_feature, s.x_m, s.y_m, climb, self._core_radius_m, s.t_s
             )
+            # what the others hear: gone if it died or weakened below w_c_min, else going
+            gone = full and climb < self.cfg.thresholds.w_c_min_mps
+            memory.report_status(s.x_m, s.y_m, climb, not gone, s.t_s)
         fid = self._target_feature
         searched = self.state is SoarState.SEARCHING_ORBIT and fid is not None
-        if searched and self.lift_map.get(fid) is not None:
+        if searched and (f := self.lift_map.get(fid)) is not None:
             self.lift_map.mark_rejected(fid, s.t_s)  # the lift was not where it was mapped
+            recent = f.last_status_s is not None
+            recent = recent and s.t_s - f.last_status_s <= 2.0 * self.cfg.status_period_s
+            if not recent:  # gone, unless a glider circling there said otherwise just now
+                memory.report_status(f.x_m, f.y_m, 0.0, False, s.t_s)
         if to in NAVIGATION and to is not SoarState.GO_TO_MAPPED_LIFT:
             self._target_feature = None
 
@@ -562,11 +596,11 @@ class Pilot:
         self.traffic = [r for r in reports if r.glider_id != self.id]
 
     # ---- messages ----------------------------------------------------------------------
-    def take_outbox(self) -> list[LiftMessage]:
+    def take_outbox(self) -> list[LiftBroadcast]:
         """The lift features to broadcast now (as they are now; the outbox is emptied)."""
         return self.memory.take_lift_messages()
 
-    def receive_lift(self, message: LiftMessage, t_s: float, sender: int) -> None:
+    def receive_lift(self, message: LiftBroadcast, t_s: float, sender: int) -> None:
         """A lift feature another glider shared (merged into this glider's own map)."""
         self.memory.receive_lift(message, t_s, sender)
 

@@ -21,7 +21,7 @@ from shapely.ops import nearest_points
 from skysurf.agent.config import PilotConfig
 from skysurf.agent.states import SoarState, Task
 from skysurf.cooperation.patterns import Pattern
-from skysurf.cooperation.strategies import RouteRequest, Strategy
+from skysurf.cooperation.strategies import Coverage, RouteRequest, Strategy
 from skysurf.guidance.waypoints import Route
 from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import Grid
@@ -50,6 +50,7 @@ class Tasking:
         *,
         swath_m: float,
         sweep_rule: SweepRule,
+        fleet_size: int = 1,
         explore_points: int,
         q_u_m: float,
         waypoint_inset_m: float,
@@ -64,6 +65,7 @@ class Tasking:
         self.grid = grid
         self.rng = rng
         self.swath_m = swath_m
+        self.fleet_size = fleet_size
         self.sweep_rule = sweep_rule
         self.explore_points = explore_points
         self.q_u_m = q_u_m
@@ -106,6 +108,7 @@ class Tasking:
             rng,
             swath_m=swath_width_m(cfg.thresholds.z_min_m, cfg.camera_fov_deg),
             sweep_rule=cfg.sweep_rule,
+            fleet_size=cfg.fleet_size,
             explore_points=cfg.explore_points,
             q_u_m=cfg.q_u_m,
             waypoint_inset_m=cfg.waypoint_inset_m,
@@ -137,8 +140,9 @@ class Tasking:
             self.sub_mission_done = True
             self.new_route(s, priority, traffic)
             return
-        self.task_index = (self.task_index + 1) % len(TASK_CYCLE)
-        self.task = TASK_CYCLE[self.task_index]
+        if self.strategy.coverage is not Coverage.FORMATION:  # a formation only sweeps
+            self.task_index = (self.task_index + 1) % len(TASK_CYCLE)
+            self.task = TASK_CYCLE[self.task_index]
         self.new_route(s, priority, traffic)
 
     def new_route(self, s: SensedState, priority: Callable[[], np.ndarray], traffic) -> None:
@@ -156,6 +160,7 @@ class Tasking:
                 self.sweep_direction,
                 self.sweep_angle_offset_rad,
                 tuple(traffic),
+                fleet_size=self.fleet_size,
             )
         )
         if own is not None:  # the strategy's coverage geometry (e.g. a formation's lane)

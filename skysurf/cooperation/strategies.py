@@ -46,6 +46,7 @@ __all__ = [
     "Coverage",
     "LiftCandidate",
     "LiftContext",
+    "LiftRules",
     "LiftSource",
     "MessageKind",
     "OracleStrategy",
@@ -65,10 +66,12 @@ class MessageKind(enum.Enum):
     LIFT = "lift"  # a lift feature met and kept, with its measured strength
     TARGET = "target"  # a target detected (its first sighting)
     FOOTPRINT = "footprint"  # the ground a camera covered (resets idleness)
+    LIFT_STATUS = "lift_status"  # a thermal's climb now, still going or gone (beyond the paper)
 
 
 MISSION_KINDS = frozenset({MessageKind.TARGET, MessageKind.FOOTPRINT})
-ALL_KINDS = frozenset(MessageKind)
+ALL_KINDS = frozenset({MessageKind.LIFT, *MISSION_KINDS})
+"""Everything the paper's gliders share (its cooperative strategies share all of it)."""
 
 
 class LiftSource(enum.Enum):
@@ -86,9 +89,37 @@ class Coverage(enum.Enum):
     INDEPENDENT = "independent"  # each glider covers the whole RoI on its own pattern
     SHARED_AREA = "shared_area"  # the manager: one area for all (RoI_rho = 0)
     DIVIDED_AREA = "divided_area"  # the manager: one sub-area per glider (RoI_rho = 1)
+    FORMATION = "formation"  # one sweep of the whole RoI, each glider on its own lane of it
 
 
 MANAGED_COVERAGE = frozenset({Coverage.SHARED_AREA, Coverage.DIVIDED_AREA})
+
+
+@dataclass(frozen=True)
+class LiftRules:
+    """How a glider's lift map treats lift and who may enter it: the paper's rules by
+    default, each replaceable by a strategy (docs/design.md lists what the flock replaces).
+
+    - ``holdoff_own_entries_only``: delta_l (no re-entry for delta_l after an entry) counts
+      only this glider's own entries; the paper's map counts any entry, a shared one too, so
+      a lift another glider just entered is not offered for delta_l.
+    - ``status_life_s``: a LIFT_STATUS "still going" report keeps a mapped lift alive for
+      this long after it (None: the paper's decay from its first sighting only).
+    - ``remaining_life``: go / no-go candidates carry the map's estimate of the lift's
+      remaining life (``LiftCandidate.remaining_s``), and the local decision weighs the
+      margin of that life over the time to get there as a criterion.
+    - ``stack_at_arrival``: a lift another glider circles in counts as taken only if this
+      glider would arrive within the stacking band of it (its height at arrival against the
+      circler's climb meanwhile), not when their heights are close now.
+    """
+
+    holdoff_own_entries_only: bool = False
+    status_life_s: float | None = None
+    remaining_life: bool = False
+    stack_at_arrival: bool = False
+
+
+PAPER_LIFT_RULES = LiftRules()
 
 
 @dataclass(frozen=True)
@@ -111,6 +142,7 @@ class LiftContext:
     alt_m: float
     best_glide_mps: float
     thresholds: Thresholds
+    glide_ratio: float = 15.0  # at best glide, still air: the height a distance costs
 
 
 @dataclass(frozen=True)
@@ -122,6 +154,7 @@ class SpeedContext:
     netto_mps: float  # the air mass's vertical speed now (positive up)
     macready_mps: float
     thresholds: Thresholds
+    airspeed_min_mps: float = 0.0  # the airframe's lowest commanded airspeed
 
 
 @dataclass(frozen=True)
@@ -138,6 +171,7 @@ class RouteRequest:
     sweep_direction: int
     angle_offset_rad: float
     traffic: tuple = ()  # the others' last broadcast states (interfaces.traffic.Track)
+    fleet_size: int = 1  # gliders in the fleet at the start (lanes of a formation)
 
 
 @runtime_checkable
@@ -152,6 +186,7 @@ class Strategy(Protocol):
     lift_source: LiftSource
     coordinated: bool  # the global manager assigns area, task and pattern
     coverage: Coverage
+    lift_rules: LiftRules  # how the lift map decays and who may enter a lift
 
     def accepts_lift(self, lift: LiftCandidate, ctx: LiftContext) -> bool:
         """The go / no-go rule: whether this lift is worth heading for."""
@@ -181,6 +216,7 @@ class PaperStrategy:
     coordinated: bool = False
     coverage: Coverage = Coverage.INDEPENDENT
     campaign: bool = True
+    lift_rules: LiftRules = PAPER_LIFT_RULES
 
     def accepts_lift(self, lift: LiftCandidate, ctx: LiftContext) -> bool:
         """A mapped lift within Delta_map and not entered recently (the map's query) goes,
@@ -254,6 +290,7 @@ _MEMBERS = (
     "lift_source",
     "coordinated",
     "coverage",
+    "lift_rules",
     "accepts_lift",
     "search_airspeed_mps",
     "plan_route",
@@ -272,6 +309,11 @@ def _check_types(s: Any, name: str) -> None:
         raise TypeError(f"{name}: lift_source must be a LiftSource, got {s.lift_source!r}")
     if not isinstance(s.coverage, Coverage):
         raise TypeError(f"{name}: coverage must be a Coverage, got {s.coverage!r}")
+    if not isinstance(s.lift_rules, LiftRules):
+        raise TypeError(f"{name}: lift_rules must be a LiftRules, got {s.lift_rules!r}")
+    life = s.lift_rules.status_life_s
+    if life is not None and not (isinstance(life, int | float) and 0.0 < life < math.inf):
+        raise ValueError(f"{name}: lift_rules.status_life_s must be positive, got {life!r}")
     for hook in ("accepts_lift", "search_airspeed_mps", "plan_route"):
         if not callable(getattr(s, hook)):
             raise TypeError(f"{name}: {hook} must be a method")
@@ -293,8 +335,12 @@ def _check_flags(s: Any, name: str) -> None:
             f"{name}: the manager coordinates exactly the coverages "
             f"{', '.join(c.value for c in MANAGED_COVERAGE)}"
         )
-    if s.coordinated and s.shares != ALL_KINDS:
+    if s.coordinated and not s.shares >= ALL_KINDS:
         raise ValueError(f"{name}: the global manager works on shared lift and mission maps")
+    if MessageKind.LIFT_STATUS in s.shares and MessageKind.LIFT not in s.shares:
+        raise ValueError(f"{name}: lift status reports need the fleet to share LIFT messages")
+    if s.lift_rules.status_life_s is not None and MessageKind.LIFT_STATUS not in s.shares:
+        raise ValueError(f"{name}: lift_rules.status_life_s needs LIFT_STATUS messages")
 
 
 def _check_hooks(s: Any, name: str) -> None:
@@ -328,16 +374,31 @@ def _check_hooks(s: Any, name: str) -> None:
     from shapely.geometry import box
 
     for task in Task:
-        req = RouteRequest(1, 0.0, task, box(0, 0, 3000, 2000), (100.0, 100.0), 0.0, 230.0, 1, 0.0)
-        pts = s.plan_route(req)
-        if pts is None:
-            continue
-        try:
-            ok = all(len(p) == 2 and all(math.isfinite(float(c)) for c in p) for p in pts)
-        except TypeError:
-            ok = False
-        if not ok:
-            raise TypeError(f"{name}: plan_route must return None or (x_m, y_m) pairs")
+        for gid, n in ((1, 1), (2, 3)):
+            req = RouteRequest(
+                gid,
+                0.0,
+                task,
+                box(0, 0, 3000, 2000),
+                (100.0, 100.0),
+                0.0,
+                230.0,
+                1,
+                0.0,
+                fleet_size=n,
+            )
+            _check_route(s, name, s.plan_route(req))
+
+
+def _check_route(s: Any, name: str, pts) -> None:
+    if pts is None:
+        return
+    try:
+        ok = all(len(p) == 2 and all(math.isfinite(float(c)) for c in p) for p in pts)
+    except TypeError:
+        ok = False
+    if not ok:
+        raise TypeError(f"{name}: plan_route must return None or (x_m, y_m) pairs")
 
 
 # ---- the registry ---------------------------------------------------------------------
@@ -394,3 +455,7 @@ for _s in (
 ):
     register_strategy(_s)
 STRATEGIES.alias("proposed", "proposed-rho1")
+
+# Beyond the paper: registered after the paper's strategies and the bound (its module
+# derives from PaperStrategy, defined above).
+import skysurf.cooperation.flock  # noqa: E402, F401

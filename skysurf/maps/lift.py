@@ -38,6 +38,9 @@ DEFAULT_MERGE_RADIUS_M = 150.0
 
 SELF = "self"
 
+DEFAULT_STATUS_RADIUS_M = 75.0
+"""The radius given a lift first mapped from a status report (the pilots' guess)."""
+
 
 def decay_weight(age_s: ArrayLike, c_max_s: float) -> float | NDArray[np.float64]:
     """Eq. decay: ``f = 1 - age / c_max`` clipped to [0, 1], with ``age = t - Delta^t0_lift``.
@@ -71,6 +74,8 @@ class LiftFeature:
     source: str = SELF
     exploited: bool = False
     n_obs: int = 1
+    last_status_s: float | None = None  # the last "still going" report (LIFT_STATUS)
+    entered_here_s: float | None = None  # when THIS glider last entered it (None: never)
 
     def distance_m(self, x_m: float, y_m: float) -> float:
         """Ground distance from (x_m, y_m) to the feature's centre."""
@@ -100,6 +105,10 @@ class LiftMap:
         a new one (the nearest such feature; ties go to the lower id).
     reject_holdoff_s:
         How long a rejected feature is not offered by :meth:`candidates`; default ``c_max_s``.
+    status_life_s:
+        With lift status reports (beyond the paper): a feature reported still going at
+        ``last_status_s`` lives at least until ``last_status_s + status_life_s``. None: the
+        paper's decay from the first sighting only.
     """
 
     def __init__(
@@ -108,6 +117,7 @@ class LiftMap:
         c_max_s: float = DEFAULT_C_MAX_S,
         merge_radius_m: float = DEFAULT_MERGE_RADIUS_M,
         reject_holdoff_s: float | None = None,
+        status_life_s: float | None = None,
     ) -> None:
         decay_weight(0.0, c_max_s)  # validates c_max_s
         if not (math.isfinite(merge_radius_m) and merge_radius_m >= 0.0):
@@ -119,6 +129,9 @@ class LiftMap:
         self.c_max_s = float(c_max_s)
         self.merge_radius_m = float(merge_radius_m)
         self.reject_holdoff_s = float(reject_holdoff_s)
+        if status_life_s is not None and not (math.isfinite(status_life_s) and status_life_s > 0):
+            raise ValueError(f"status_life_s must be positive, got {status_life_s!r}")
+        self.status_life_s = status_life_s
         self._features: dict[int, LiftFeature] = {}
         self._rejected_until: dict[int, float] = {}
         self._next_id = 1
@@ -143,8 +156,17 @@ class LiftMap:
         return self._features.get(feature_id)  # type: ignore[arg-type]
 
     def weight(self, feature: LiftFeature, t_s: float) -> float:
-        """Eq. decay weight of ``feature`` at ``t_s``."""
-        return float(decay_weight(t_s - feature.first_seen_s, self.c_max_s))
+        """Eq. decay weight of ``feature`` at ``t_s``: its expected remaining life over c_max
+        (with status reports, at least what the last "still going" report promises)."""
+        w = float(decay_weight(t_s - feature.first_seen_s, self.c_max_s))
+        if self.status_life_s is not None and feature.last_status_s is not None:
+            left = feature.last_status_s + self.status_life_s - t_s
+            w = max(w, min(1.0, max(0.0, left / self.c_max_s)))
+        return w
+
+    def remaining_s(self, feature: LiftFeature, t_s: float) -> float:
+        """The feature's expected remaining life at ``t_s`` (s): its weight times c_max."""
+        return self.weight(feature, t_s) * self.c_max_s
 
     def expected_strength_mps(self, feature: LiftFeature, t_s: float) -> float:
         """The climb the glider may expect on arrival: strength times the decay weight."""
@@ -271,6 +293,34 @@ class LiftMap:
             self._rejected_until.pop(fid, None)
         return dead
 
+    def apply_status(
+        self,
+        x_m: float,
+        y_m: float,
+        strength_mps: float,
+        going: bool,
+        t_s: float,
+        *,
+        sender: str = SELF,
+    ) -> int | None:
+        """A LIFT_STATUS report made at ``t_s``: the live feature it names (the nearest within
+        the merge radius) takes the climb reported and stays alive ("still going"), or is
+        dropped ("gone"). A "still going" report of an unmapped lift maps it. Returns the id
+        of the feature updated, added or dropped (None: a "gone" of nothing mapped)."""
+        target = self._merge_target(_finite("x_m", x_m), _finite("y_m", y_m), t_s)
+        if not going:
+            if target is not None:
+                self.remove(target.id)
+                return target.id
+            return None
+        if target is None:
+            fid = self.add(x_m, y_m, strength_mps, DEFAULT_STATUS_RADIUS_M, t_s, source=sender)
+            target = self._features[fid]
+        self._features[target.id] = dataclasses.replace(
+            target, strength_mps=_finite("strength_mps", strength_mps), last_status_s=t_s
+        )
+        return target.id
+
     def remove(self, feature_id: int) -> None:
         """Forget a feature (e.g. the glider found nothing where it was mapped)."""
         del self._features[feature_id]
@@ -280,7 +330,7 @@ class LiftMap:
         """The glider entered the feature at ``t_s`` (nabla^t_lift)."""
         f = self._features[feature_id]
         t_s = _finite("t_s", t_s)
-        f = dataclasses.replace(f, last_entered_s=max(f.last_entered_s, t_s))
+        f = dataclasses.replace(f, last_entered_s=max(f.last_entered_s, t_s), entered_here_s=t_s)
         self._features[feature_id] = f
         return f
 
@@ -363,16 +413,25 @@ class LiftMap:
         t_s: float,
         max_dist_m: float,
         min_age_since_entered_s: float,
+        *,
+        own_entries_only: bool = False,
     ) -> list[Hit]:
         """Features the "go to mapped lift" state may head for, nearest first (ties: lower id).
 
         Live at ``t_s``, at most ``max_dist_m`` (Delta_map) away, not entered for at least
-        ``min_age_since_entered_s`` (delta_l) and not in a rejection hold-off.
+        ``min_age_since_entered_s`` (delta_l; by this glider only if ``own_entries_only``)
+        and not in a rejection hold-off.
         """
+
+        def entered_s(f: LiftFeature) -> float:
+            if not own_entries_only:
+                return f.last_entered_s
+            return -math.inf if f.entered_here_s is None else f.entered_here_s
+
         hits = [
             h
             for h in self._hits(x_m, y_m, t_s, max_dist_m)
-            if t_s - h[0].last_entered_s >= min_age_since_entered_s
+            if t_s - entered_s(h[0]) >= min_age_since_entered_s
             and not self.is_rejected(h[0].id, t_s)
         ]
         return sorted(hits, key=lambda h: (h[1], h[0].id))

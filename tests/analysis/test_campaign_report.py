@@ -63,6 +63,8 @@ def _summary(strategy: str, n: int, seed: int, rng: np.random.Generator) -> dict
                 "updrafts_detected": int(rng.integers(0, 4)),
                 "updrafts_exploited": int(rng.integers(0, 2)),
                 "targets_detected_unique": int(rng.integers(3, 12)),
+                "thermal_gain_m": round(0.8 * climb),
+                "strong_climb_s": round(0.5 * climb),
             }
         )
     detected = int(rng.integers(1, 6))

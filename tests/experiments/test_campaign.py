@@ -107,6 +107,7 @@ def test_parse_strategies():
         "semi-cooperative",
         "non-cooperative",
         "zero-knowledge",
+        "flock",
     )
     assert parse_strategies("zero-knowledge,non-cooperative") == STRATEGIES[::-1]
     assert parse_strategies("proposed,proposed-rho1") == ("proposed-rho1",)

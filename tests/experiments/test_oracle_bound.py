@@ -4,7 +4,7 @@ What the oracle bounds is lift use, so the test compares what lift use buys: the
 minutes (more is better) and motor minutes (less is better) per glider, mean over seeds, for
 every strategy against the oracle flying the same gliders in the same worlds
 (scenarios/quick.toml: 2 km x 2 km at the paper's densities, 15 min, 2 gliders, 3 seeds:
-18 runs). Targets are not bounded by it: circling covers less ground.
+21 runs). Targets are not bounded by it: circling covers less ground.
 """
 
 from __future__ import annotations
@@ -44,7 +44,7 @@ def per_strategy(tmp_path_factory):
 def test_the_oracle_climbs_in_lift_and_needs_the_motor_least(per_strategy):
     oracle = per_strategy.loc["oracle"]
     others = per_strategy.drop(index="oracle")
-    assert len(others) == 5
+    assert len(others) == 6  # the paper's five and the flock
     assert oracle.climb_min > 0.5  # there was lift to use: the comparison is not vacuous
     assert (others.climb_min <= oracle.climb_min).all(), per_strategy
     assert (others.motor_min >= oracle.motor_min).all(), per_strategy

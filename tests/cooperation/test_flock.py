@@ -1,0 +1,107 @@
+"""The flock strategy's rules, each on its own: lanes, go / no-go, search speed, and the lift
+map's status reports and own-entry hold-off."""
+
+from __future__ import annotations
+
+import itertools
+import math
+
+import pytest
+
+from skysurf.cooperation.flock import FlockStrategy, SearchSpeed, formation_lanes
+from skysurf.cooperation.strategies import (
+    STRATEGIES,
+    LiftCandidate,
+    LiftContext,
+    SpeedContext,
+    check_strategy,
+)
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.states import SoarState
+from skysurf.interfaces.thresholds import Thresholds
+from skysurf.maps.lift import LiftMap
+
+POLAR = PolarModel((7.0, 8.0, 10.0, 12.0, 16.0), (0.48, 0.50, 0.68, 1.05, 2.1), 6.8)
+TH = Thresholds()
+
+
+def test_every_flock_variant_is_registered_and_conforms():
+    for name in ("flock", "flock-maccready", "flock-bestglide"):
+        check_strategy(STRATEGIES[name])
+    assert STRATEGIES["flock"].campaign and not STRATEGIES["flock-bestglide"].campaign
+
+
+@pytest.mark.parametrize("n", [1, 2, 4, 6])
+def test_lanes_are_adjacent_swaths_that_never_cross(n):
+    bounds, swath = (0.0, 0.0, 6000.0, 6000.0), 231.0
+    lanes = [formation_lanes(bounds, swath, k, n) for k in range(n)]
+    assert len({len(lane) for lane in lanes}) == 1  # same shape for every glider
+    for lane in lanes:
+        assert all(0.0 <= x <= 6000.0 and 0.0 <= y <= 6000.0 for x, y in lane)
+    for a, b in itertools.pairwise(lanes):
+        for (xa, ya), (xb, yb) in zip(a, b, strict=True):
+            assert ya == yb  # abreast: the same end of the lane at the same waypoint
+            assert 0.0 <= xb - xa <= swath + 1e-9  # one swath apart, in rank order
+    # the first pass of the formation covers its width: ranks at (k + 1/2) swaths
+    assert [lane[0][0] for lane in lanes] == pytest.approx([(k + 0.5) * swath for k in range(n)])
+    xs = sorted({x for x, _ in lanes[0]})
+    assert xs[0] < 1000.0 and xs[-1] > 5000.0  # the sweep spans the region
+
+
+def test_go_no_go_weighs_remaining_life_against_the_trip():
+    flock = STRATEGIES["flock"]
+    ctx = LiftContext(0.0, 350.0, 10.0, TH)  # below Z: lift needed
+    # 1 km at 10 m/s is 100 s; worth it only with min_climb_s (60 s) to spare
+    assert flock.accepts_lift(LiftCandidate(0, 0, 75, 1000.0, 1.0, 170.0), ctx)
+    assert not flock.accepts_lift(LiftCandidate(0, 0, 75, 1000.0, 1.0, 150.0), ctx)
+    # weak lift: half of w_c_min when lift is needed, w_c_min above Z
+    weak = LiftCandidate(0, 0, 75, 300.0, 0.3, 600.0)
+    assert flock.accepts_lift(weak, ctx)
+    assert not flock.accepts_lift(weak, LiftContext(0.0, 600.0, 10.0, TH))
+
+
+def test_search_speeds_are_the_measured_alternatives():
+    ctx = SpeedContext(SoarState.FOLLOW_COVERAGE, 600.0, 0.0, 0.5, TH, airspeed_min_mps=7.5)
+    slow = FlockStrategy("f1", "#000000").search_airspeed_mps(POLAR, ctx)
+    best = FlockStrategy("f2", "#000000", search_speed=SearchSpeed.BEST_GLIDE)
+    mc = FlockStrategy("f3", "#000000", search_speed=SearchSpeed.MACCREADY)
+    assert slow == pytest.approx(max(7.5, POLAR.min_sink_speed_mps))
+    assert best.search_airspeed_mps(POLAR, ctx) == pytest.approx(POLAR.best_glide_mps)
+    assert mc.search_airspeed_mps(POLAR, ctx) == pytest.approx(POLAR.speed_to_fly_mps(0.5))
+    # never below the airframe's airspeed_min_mps
+    ctx_fast_min = SpeedContext(SoarState.FOLLOW_COVERAGE, 600.0, 0.0, 0.5, TH, 9.0)
+    assert FlockStrategy("f4", "#000000").search_airspeed_mps(POLAR, ctx_fast_min) == 9.0
+    # on the way to a lift: best glide whatever the search speed
+    going = SpeedContext(SoarState.GO_TO_MAPPED_LIFT, 600.0, 0.0, 0.5, TH, 7.5)
+    assert FlockStrategy("f5", "#000000").search_airspeed_mps(POLAR, going) == pytest.approx(
+        POLAR.best_glide_mps
+    )
+
+
+def test_status_reports_keep_a_lift_alive_or_drop_it():
+    lm = LiftMap(c_max_s=600.0, status_life_s=150.0)
+    fid = lm.add(100.0, 100.0, 1.0, 75.0, 0.0, source="2")
+    f = lm.get(fid)
+    assert lm.remaining_s(f, 500.0) == pytest.approx(100.0)  # the paper's decay
+    assert lm.apply_status(120.0, 90.0, 1.8, True, 500.0, sender="2") == fid
+    f = lm.get(fid)
+    assert f.strength_mps == 1.8 and f.last_status_s == 500.0
+    assert lm.remaining_s(f, 600.0) == pytest.approx(50.0)  # 500 + 150 - 600, not 0
+    assert lm.weight(f, 640.0) > 0.0 and lm.decay(640.0) == ()
+    assert lm.apply_status(100.0, 100.0, 0.0, False, 641.0, sender="3") == fid
+    assert lm.get(fid) is None
+    assert lm.apply_status(100.0, 100.0, 0.0, False, 642.0) is None  # gone of nothing mapped
+    # without status reports (the paper's map) a report changes nothing of the decay
+    paper = LiftMap(c_max_s=600.0)
+    pid = paper.add(0.0, 0.0, 1.0, 75.0, 0.0)
+    assert math.isclose(paper.weight(paper.get(pid), 300.0), 0.5)
+
+
+def test_the_hold_off_counts_own_entries_only_when_asked():
+    lm = LiftMap(c_max_s=600.0)
+    fid = lm.add(0.0, 0.0, 1.0, 75.0, 100.0, source="2", last_entered_s=100.0)
+    # another glider entered it at 100 s: the paper's map holds it off for delta_l
+    assert lm.candidates(0.0, 300.0, 110.0, 1500.0, 120.0) == []
+    assert [h[0].id for h in lm.candidates(0.0, 300.0, 110.0, 1500.0, 120.0, own_entries_only=True)]
+    lm.mark_entered(fid, 110.0)  # now this glider entered it
+    assert lm.candidates(0.0, 300.0, 150.0, 1500.0, 120.0, own_entries_only=True) == []
