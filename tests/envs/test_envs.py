@@ -26,8 +26,9 @@ def test_check_env_passes_on_every_registered_id(env_id, action):
     check_env(env.unwrapped, skip_render_check=True)
 
 
-def test_flock_env_passes_the_parallel_api_test():
-    env = FlockEnv(duration_s=30.0)
+@pytest.mark.parametrize("action", ["setpoints", "options"])
+def test_flock_env_passes_the_parallel_api_test(action):
+    env = FlockEnv(duration_s=30.0, action=action)
     assert env.possible_agents == ["glider-1", "glider-2"]
     parallel_api_test(env, num_cycles=60)
 
