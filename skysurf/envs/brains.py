@@ -10,11 +10,16 @@ from itertools import groupby
 import numpy as np
 from shapely.geometry import Polygon
 
-from skysurf.agent.messages import FootprintMessage, LiftMessage, TargetMessage
+from skysurf.agent.messages import (
+    FootprintMessage,
+    LiftMessage,
+    LiftStatusMessage,
+    TargetMessage,
+)
 from skysurf.agent.pilot import Pilot
 from skysurf.config.loader import resolve_aircraft_folder
 from skysurf.cooperation.strategies import STRATEGIES
-from skysurf.envs.observe import BIG, LIFT_FIELDS, MISSION_TARGET, unfinite
+from skysurf.envs.observe import BIG, LIFT_FIELDS, LIFT_STATUS, MISSION_TARGET, unfinite
 from skysurf.fdm.airframe import resolve_airframe
 from skysurf.geo import GeodeticOrigin
 from skysurf.interfaces.rates import Rates
@@ -79,10 +84,14 @@ def traffic(obs) -> list[Track]:
     return out
 
 
-def lift_messages(obs) -> list[tuple[LiftMessage, float, int]]:
+def lift_messages(obs) -> list[tuple[object, float, int]]:
     out = []
     for r in _valid(obs["lift_messages"]):
-        t_s, sender, *f = (float(x) for x in r)
+        t_s, sender, kind, *f = (float(x) for x in r)
+        if kind == LIFT_STATUS:
+            x, y, strength, going, t = f[:5]
+            out.append((LiftStatusMessage(x, y, strength, bool(going), t), t_s, int(sender)))
+            continue
         d = dict(zip(LIFT_FIELDS, f, strict=True))
         feature = LiftFeature(
             int(d["id"]),
@@ -95,6 +104,8 @@ def lift_messages(obs) -> list[tuple[LiftMessage, float, int]]:
             "self" if d["source"] == 0.0 else str(int(d["source"])),
             bool(d["exploited"]),
             int(d["n_obs"]),
+            unfinite(d["last_status_s"]) if d["has_last_status"] else None,
+            unfinite(d["entered_here_s"]) if d["has_entered_here"] else None,
         )
         out.append((LiftMessage(feature), t_s, int(sender)))
     return out

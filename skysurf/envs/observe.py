@@ -37,18 +37,23 @@ BIG = float(np.finfo(np.float64).max)
 SOAR_STATES = tuple(SoarState)
 TASKS = tuple(Task)
 MAP_FIELDS = ("valid", "x_m", "y_m", "strength_mps", "radius_m", "weight")
-LIFT_FIELDS = (
-    "id",
-    "x_m",
-    "y_m",
-    "strength_mps",
-    "radius_m",
+LIFT_FIELDS = (  # a lift feature (kind 1); a status report (kind 2) fills the first five
+    "id",  # status: x_m
+    "x_m",  # status: y_m
+    "y_m",  # status: strength_mps
+    "strength_mps",  # status: going (1) or gone (0)
+    "radius_m",  # status: t_s
     "first_seen_s",
     "last_entered_s",
     "source",  # 0: "self" (the sender's own), else the glider id it came from
     "exploited",
     "n_obs",
+    "has_last_status",  # 1: last_status_s holds a time (else None)
+    "last_status_s",
+    "has_entered_here",  # 1: entered_here_s holds a time (else None)
+    "entered_here_s",
 )
+LIFT_FEATURE, LIFT_STATUS = 1.0, 2.0
 MISSION_TARGET, MISSION_FOOTPRINT = 1.0, 2.0
 
 
@@ -79,7 +84,7 @@ def observation_space(padding) -> spaces.Dict:
             "traffic": _box(p.traffic, 1 + len(Track._fields)),
             "camera_radius_m": _box(1),
             "camera_targets": _box(p.targets_in_view, 4),
-            "lift_messages": _box(p.lift_messages, 3 + len(LIFT_FIELDS)),
+            "lift_messages": _box(p.lift_messages, 4 + len(LIFT_FIELDS)),
             "mission_messages": _box(p.mission_messages, 7),
             "decided": spaces.Discrete(2),
         }
@@ -96,10 +101,20 @@ def _rows(n: int, width: int, items) -> np.ndarray:
     return out
 
 
-def _lift_row(sender: int, f) -> list[float]:
+def _optional(v: float | None) -> list[float]:
+    return [0.0, 0.0] if v is None else [1.0, v]
+
+
+def _lift_row(sender: int, m) -> list[float]:
+    """sender, kind and the LIFT_FIELDS of a lift message (a feature, or a status report)."""
+    f = getattr(m, "feature", None)
+    if f is None:  # a status report
+        head = [sender, LIFT_STATUS, m.x_m, m.y_m, m.strength_mps, float(m.going), m.t_s]
+        return head + [0.0] * (len(LIFT_FIELDS) - 5)
     source = 0.0 if f.source == "self" else float(f.source)
     return [
         sender,
+        LIFT_FEATURE,
         f.id,
         f.x_m,
         f.y_m,
@@ -110,6 +125,8 @@ def _lift_row(sender: int, f) -> list[float]:
         source,
         float(f.exploited),
         f.n_obs,
+        *_optional(f.last_status_s),
+        *_optional(f.entered_here_s),
     ]
 
 
@@ -143,8 +160,8 @@ class Observer:
             "camera_targets": _rows(p.targets_in_view, 4, ((i, x, y) for i, (x, y) in targets)),
             "lift_messages": _rows(
                 p.lift_messages,
-                3 + len(LIFT_FIELDS),
-                ([t_s, *_lift_row(sender, m.feature)] for m, t_s, sender in inbox.lift),
+                4 + len(LIFT_FIELDS),
+                ([t_s, *_lift_row(sender, m)] for m, t_s, sender in inbox.lift),
             ),
             "mission_messages": _rows(
                 p.mission_messages, 7, (_mission_row(m, sender) for m, sender in inbox.mission)

@@ -36,6 +36,17 @@ def test_paper_policy_in_flock_env_gives_the_summary_of_skysurf_run():
     assert got == want
 
 
+def test_paper_policy_replays_the_radio_of_a_sharing_strategy():
+    """The flock strategy shares lift over the radio on quick.toml, seed 1: the policy's own
+    brains receive it through the observation and still fly what `skysurf run` flies."""
+    got = _flock_summary(strategy="flock")
+    sc = scenario_with(load_scenario(QUICK), strategy="flock", seed=1)
+    want = Mission(sc, QUICK).run().summary.to_dict()
+    got.pop("wall_s"), want.pop("wall_s")
+    assert want["constraints"]["lift_messages_delivered"] > 0
+    assert got == want
+
+
 def test_paper_policy_drives_glider_env_like_its_pilot():
     env = GliderEnv(scenario=QUICK, gliders=1, duration_s=120.0)
     policy = PaperPolicy(env)
