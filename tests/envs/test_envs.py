@@ -15,6 +15,7 @@ from pettingzoo.test import parallel_api_test
 import skysurf.envs
 from skysurf.envs import FlockEnv, GliderEnv
 from skysurf.envs.observe import observation_space
+from tests.conftest import REPO
 
 pytestmark = pytest.mark.flight
 
@@ -149,3 +150,23 @@ def test_an_option_overrides_the_state_machine_at_the_next_decision():
     assert SOAR_STATES[obs["state"]] in NAVIGATION
     reasons = [e.reason for e in env.mission.recorder.events if e.kind == "state"]
     assert reasons[-1] == "option leave"
+
+
+def test_the_battery_reserve_terminates_and_the_scenario_end_truncates(tmp_path):
+    text = (REPO / "scenarios" / "quick.toml").read_text()
+    small = tmp_path / "small_battery.toml"
+    small.write_text(text + "\n[aircraft]\nbattery_wh = 0.4\n")
+    env = GliderEnv(scenario=small, gliders=1, guidance_ticks_per_step=10)
+    env.reset(seed=1)
+    climb = {"mode": 1, "lateral": 0, "bank_rad": [0.0], "heading_rad": [0.0]}
+    for _ in range(300):
+        _, _, term, trunc, info = env.step({**climb, "airspeed_mps": [12.0]})
+        if term or trunc:
+            break
+    assert term and not trunc and info["t_s"] < 300.0
+    assert env.mission.runs[0].status == "battery_reserve"
+    short = GliderEnv(gliders=1, duration_s=3.0, guidance_ticks_per_step=10)
+    short.reset(seed=1)
+    glide = {"mode": 0, "lateral": 0, "bank_rad": [0.0], "heading_rad": [0.0]}
+    outcomes = [short.step({**glide, "airspeed_mps": [12.0]})[2:4] for _ in range(3)]
+    assert outcomes == [(False, False), (False, False), (False, True)]
