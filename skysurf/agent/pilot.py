@@ -299,9 +299,19 @@ class Pilot:
             cfg.macready_mps,
             cfg.thresholds,
             cfg.airspeed_min_mps,
+            self._formation_lag_m(pos),
         )
         v = self.strategy.search_airspeed_mps(self.polar, ctx)
         return _heading_command(FlightMode.GLIDE, v, bearing_rad(pos, target))
+
+    def _formation_lag_m(self, pos: tuple[float, float]) -> float:
+        """How far behind the formation this glider is: the median progress of the gliders
+        heard less its own (0 without a formation or with nobody heard)."""
+        own = self.tasking.progress_m(pos)
+        if math.isnan(own):
+            return 0.0
+        heard = [r.progress_m for r in self.traffic if not math.isnan(r.progress_m)]
+        return float(np.median(heard)) - own if heard else 0.0
 
     _COMMANDS: ClassVar[dict[SoarState, Callable[[Pilot, SensedState], Command]]] = {
         SoarState.ENGINE: _cmd_engine,
@@ -589,6 +599,7 @@ class Pilot:
             t_s=s.t_s,
             circling=self.state in CIRCLING,
             circling_since_s=self.circling_since_s,
+            progress_m=self.tasking.progress_m((s.x_m, s.y_m)),
         )
 
     def receive_traffic(self, reports: list[Track]) -> None:

@@ -66,6 +66,7 @@ class Tasking:
         self.rng = rng
         self.swath_m = swath_m
         self.fleet_size = fleet_size
+        self._routes_flown_m = 0.0  # a formation's progress over its finished routes
         self.sweep_rule = sweep_rule
         self.explore_points = explore_points
         self.q_u_m = q_u_m
@@ -140,6 +141,8 @@ class Tasking:
             self.sub_mission_done = True
             self.new_route(s, priority, traffic)
             return
+        if self.strategy.coverage is Coverage.FORMATION:
+            self._routes_flown_m += self.route.progress_m((s.x_m, s.y_m))
         if self.strategy.coverage is not Coverage.FORMATION:  # a formation only sweeps
             self.task_index = (self.task_index + 1) % len(TASK_CYCLE)
             self.task = TASK_CYCLE[self.task_index]
@@ -171,6 +174,12 @@ class Tasking:
         if self.keep_out is not None:  # never plan into a zone: drop waypoints near one
             pts = [p for p in pts if not self.keep_out(p[0], p[1])]
         self.route = Route.of(pts)
+
+    def progress_m(self, position_xy: tuple[float, float]) -> float:
+        """How far this glider is along its formation's sweeps (NaN without a formation)."""
+        if self.strategy.coverage is not Coverage.FORMATION:
+            return math.nan
+        return self._routes_flown_m + self.route.progress_m(position_xy)
 
     def _task_waypoints(self, s: SensedState, priority: Callable[[], np.ndarray]) -> list:
         pos = (s.x_m, s.y_m)

@@ -13,7 +13,10 @@ width, about a kilometre, of every glider. On top of the paper's rules it:
   to get there, and weighs that margin in the paper's local decision (Sec. 4.2);
 - lets several gliders share one thermal stacked in height: a lift is taken only if this
   glider would arrive within the stacking band of the glider circling there;
-- rejoins its lane after a climb (the route goes on from where it left it);
+- rejoins its lane after a climb (the route goes on from where it left it), and keeps the
+  formation together: a glider more than ``catch_up_m`` behind the median progress of the
+  gliders it hears (each broadcasts how far along the sweep it is) flies at the MacCready
+  speed of ``catch_up_macready_mps`` until it is back;
 - searches at a speed chosen by measurement (`SearchSpeed`; docs/results.md).
 
 What stays common with every strategy (Z_min, Z, Z_max, B_d, w_c_min, R_safe, the airframe's
@@ -73,6 +76,8 @@ class FlockStrategy(PaperStrategy):
     lift_rules: LiftRules = FLOCK_LIFT_RULES
     search_speed: SearchSpeed = SearchSpeed.SLOWEST_SAFE
     min_climb_s: float = 60.0  # a thermal is worth the trip if it lives this long after arrival
+    catch_up_m: float = 150.0  # farther behind the formation than this, fly faster to rejoin
+    catch_up_macready_mps: float = 1.5  # ... at the speed to fly for this MacCready
 
     def accepts_lift(self, lift: LiftCandidate, ctx: LiftContext) -> bool:
         """Go if the climb expected there is worth circling (half of w_c_min when lift is
@@ -92,6 +97,8 @@ class FlockStrategy(PaperStrategy):
         from skysurf.interfaces.states import SoarState
 
         sink = min(ctx.netto_mps, 0.0)
+        if ctx.state is not SoarState.GO_TO_MAPPED_LIFT and ctx.formation_lag_m > self.catch_up_m:
+            return polar.speed_to_fly_mps(self.catch_up_macready_mps, netto_mps=sink)
         if ctx.state is SoarState.GO_TO_MAPPED_LIFT or self.search_speed is SearchSpeed.BEST_GLIDE:
             return polar.speed_to_fly_mps(0.0, netto_mps=sink)
         if self.search_speed is SearchSpeed.MACCREADY:

@@ -155,6 +155,7 @@ class SpeedContext:
     macready_mps: float
     thresholds: Thresholds
     airspeed_min_mps: float = 0.0  # the airframe's lowest commanded airspeed
+    formation_lag_m: float = 0.0  # behind the formation heard (median progress) by this much
 
 
 @dataclass(frozen=True)

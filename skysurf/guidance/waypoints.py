@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import math
 from collections.abc import Sequence
 from dataclasses import dataclass, field
@@ -43,6 +44,15 @@ class Route:
             self.index += 1
             reached = True
         return reached
+
+    def progress_m(self, position_xy: tuple[float, float]) -> float:
+        """How far along the route a glider at ``position_xy`` is (m): the route's length up
+        to the waypoint flown to, less the distance still to it (negative before the first)."""
+        pts = self.points
+        upto = sum(distance_m(a, b) for a, b in itertools.pairwise(pts[: self.index + 1]))
+        if self.done:
+            return upto
+        return upto - distance_m(position_xy, pts[self.index])
 
     def remaining(self) -> int:
         return len(self.points) - self.index

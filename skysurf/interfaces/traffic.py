@@ -28,3 +28,4 @@ class Track(NamedTuple):
     t_s: float = 0.0  # when the state held
     circling: bool = False
     circling_since_s: float = math.inf  # when it started circling (inf: it does not circle)
+    progress_m: float = math.nan  # how far along its formation route it is (nan: no formation)
