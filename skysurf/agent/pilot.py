@@ -310,7 +310,7 @@ class Pilot:
         own = self.tasking.progress_m(pos)
         if math.isnan(own):
             return 0.0
-        heard = [r.progress_m for r in self.traffic if not math.isnan(r.progress_m)]
+        heard = [r.progress_m for r in self.traffic if math.isfinite(r.progress_m)]
         return float(np.median(heard)) - own if heard else 0.0
 
     _COMMANDS: ClassVar[dict[SoarState, Callable[[Pilot, SensedState], Command]]] = {

@@ -5,6 +5,7 @@ brain is handed: the sensed state, the camera frame, the traffic and the radio m
 
 from __future__ import annotations
 
+import math
 from itertools import groupby
 
 import numpy as np
@@ -80,7 +81,8 @@ def traffic(obs) -> list[Track]:
     out = []
     for r in _valid(obs["traffic"]):
         v = [float(x) for x in r]
-        out.append(Track(*v[:7], int(v[7]), v[8], bool(v[9]), unfinite(v[10])))
+        progress = math.nan if math.isinf(unfinite(v[11])) else v[11]  # NaN: no formation
+        out.append(Track(*v[:7], int(v[7]), v[8], bool(v[9]), unfinite(v[10]), progress))
     return out
 
 

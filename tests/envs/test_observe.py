@@ -70,7 +70,7 @@ def test_padding_cuts_and_marks_rows():
     obs = Observer(Padding(traffic=3)).observe(
         _pilot(tracks), SensedState(*[0.0] * 21), Inbox(), 200.0
     )
-    assert obs["traffic"].shape == (3, 12)
+    assert obs["traffic"].shape == (3, 13)
     assert obs["traffic"][:, 0].tolist() == [1.0, 1.0, 1.0]
     assert brains.traffic(obs) == tracks[:3]
 
