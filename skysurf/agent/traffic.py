@@ -37,19 +37,28 @@ def _near(a_xy: tuple[float, float], r: Track, dist_m: float) -> bool:
     return math.hypot(r.x_m - a_xy[0], r.y_m - a_xy[1]) < dist_m
 
 
+def _dist3_m(xyz: tuple[float, float, float], r: Track) -> float:
+    return math.dist(xyz, (r.x_m, r.y_m, r.z_m))
+
+
 def crowded(
     own_id: int,
     xyz: tuple[float, float, float],
     traffic: Iterable[Track],
     rules: StackingRules,
+    join_level_m: float | None = None,
 ) -> Track | None:
-    """The glider that already circles here within the stacking band, if any."""
+    """The glider that already circles here within the stacking band, if any. With
+    ``join_level_m`` (a strategy's rule beyond the paper), a glider circling at this level
+    leaves room if it is at least that far away in 3-D (the two share the circle, apart)."""
     band = rules.r_safe_m + rules.entry_margin_m
     for r in traffic:
         if r.glider_id == own_id:
             continue
         reach = rules.same_thermal_m if r.circling else rules.passing_m
         if _near(xyz[:2], r, reach) and abs(r.z_m - xyz[2]) < band:
+            if r.circling and join_level_m is not None and _dist3_m(xyz, r) >= join_level_m:
+                continue
             return r
     return None
 
@@ -59,10 +68,11 @@ def crowded_circling(
     xyz: tuple[float, float, float],
     traffic: Iterable[Track],
     rules: StackingRules,
+    join_level_m: float | None = None,
 ) -> Track | None:
     """The glider circling within ``same_thermal_m`` of ``xyz`` in the stacking band, if any
     (a mapped lift it circles in is taken for a glider at that height)."""
-    return crowded(own_id, xyz, [r for r in traffic if r.circling], rules)
+    return crowded(own_id, xyz, [r for r in traffic if r.circling], rules, join_level_m)
 
 
 def must_yield(
@@ -71,13 +81,18 @@ def must_yield(
     since_s: float,
     traffic: Iterable[Track],
     rules: StackingRules,
+    join_level_m: float | None = None,
 ) -> Track | None:
-    """The glider this one (circling since ``since_s``) must give the thermal to, if any."""
+    """The glider this one (circling since ``since_s``) must give the thermal to, if any.
+    With ``join_level_m``, gliders sharing a level yield only when closer than the band in
+    3-D (R_safe plus the yield margin), not for being at the same height."""
     band = rules.r_safe_m + rules.yield_margin_m
     for r in traffic:
         if r.glider_id == own_id or not r.circling:
             continue
         if not (_near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band):
+            continue
+        if join_level_m is not None and _dist3_m(xyz, r) >= band:
             continue
         if (r.circling_since_s, r.glider_id) < (since_s, own_id):
             return r

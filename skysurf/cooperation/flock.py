@@ -55,6 +55,7 @@ FLOCK_LIFT_RULES = LiftRules(
     status_life_s=150.0,  # a thermal reported working lives on about a quarter of c_max
     remaining_life=True,
     stack_at_arrival=True,
+    join_level_m=60.0,  # twice R_safe: share a level across the circle
 )
 
 

@@ -111,12 +111,17 @@ class LiftRules:
     - ``stack_at_arrival``: a lift another glider circles in counts as taken only if this
       glider would arrive within the stacking band of it (its height at arrival against the
       circler's climb meanwhile), not when their heights are close now.
+    - ``join_level_m``: a glider may start circling at the level of a glider already circling
+      in the thermal if that one is at least this far away in 3-D (they share the circle on
+      opposite sides), and two gliders at one level yield only when closer than R_safe plus
+      the yield margin in 3-D. None: the paper's vertical stacking (a level is taken).
     """
 
     holdoff_own_entries_only: bool = False
     status_life_s: float | None = None
     remaining_life: bool = False
     stack_at_arrival: bool = False
+    join_level_m: float | None = None
 
 
 PAPER_LIFT_RULES = LiftRules()
@@ -315,6 +320,9 @@ def _check_types(s: Any, name: str) -> None:
     life = s.lift_rules.status_life_s
     if life is not None and not (isinstance(life, int | float) and 0.0 < life < math.inf):
         raise ValueError(f"{name}: lift_rules.status_life_s must be positive, got {life!r}")
+    level = s.lift_rules.join_level_m
+    if level is not None and not (isinstance(level, int | float) and 0.0 < level < math.inf):
+        raise ValueError(f"{name}: lift_rules.join_level_m must be positive, got {level!r}")
     for hook in ("accepts_lift", "search_airspeed_mps", "plan_route"):
         if not callable(getattr(s, hook)):
             raise TypeError(f"{name}: {hook} must be a method")

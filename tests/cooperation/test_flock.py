@@ -105,3 +105,19 @@ def test_the_hold_off_counts_own_entries_only_when_asked():
     assert [h[0].id for h in lm.candidates(0.0, 300.0, 110.0, 1500.0, 120.0, own_entries_only=True)]
     lm.mark_entered(fid, 110.0)  # now this glider entered it
     assert lm.candidates(0.0, 300.0, 150.0, 1500.0, 120.0, own_entries_only=True) == []
+
+
+def test_sharing_a_level_needs_3d_room_and_yields_only_when_close():
+    from skysurf.agent.traffic import StackingRules, crowded, must_yield
+    from skysurf.interfaces.traffic import Track
+
+    rules = StackingRules()
+    circler = Track(0.0, 0.0, 500.0, 0.0, 10.0, glider_id=2, circling=True, circling_since_s=0.0)
+    across = (90.0, 0.0, 505.0)  # the other side of the circle, same level: 90 m in 3-D
+    assert crowded(1, across, [circler], rules) is circler  # the paper: the level is taken
+    assert crowded(1, across, [circler], rules, join_level_m=60.0) is None
+    assert crowded(1, (40.0, 0.0, 505.0), [circler], rules, join_level_m=60.0) is circler
+    # two at one level: the later yields only when closer than R_safe + the margin in 3-D
+    assert must_yield(1, across, 10.0, [circler], rules) is circler
+    assert must_yield(1, across, 10.0, [circler], rules, join_level_m=60.0) is None
+    assert must_yield(1, (35.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
