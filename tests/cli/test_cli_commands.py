@@ -6,6 +6,7 @@ import subprocess
 import sys
 import xml.etree.ElementTree as ET
 
+from skysurf.analysis.plots import FIGURES
 from skysurf.config.loader import bundled_scenarios_dir
 
 QUICK = str(bundled_scenarios_dir() / "quick.toml")
@@ -22,7 +23,8 @@ def test_run_report_replay(tmp_path):
     r = cli("run", QUICK, "--duration-h", "0.1", "--out", str(run), "--quiet", "--report")
     assert r.returncode == 0, r.stderr
     assert (run / "summary.json").is_file() and (run / "report" / "report.md").is_file()
-    assert len(list((run / "report").glob("*.png"))) == 6
+    pngs = {p.stem for p in (run / "report").glob("*.png")}
+    assert pngs == {spec.stem for spec in FIGURES} | {"learning"}  # the figures, the curve
     r = cli("replay", str(run))
     assert r.returncode == 0, r.stderr
     head = (run / "replay.acmi").read_text().splitlines()[:2]
