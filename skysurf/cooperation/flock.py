@@ -44,6 +44,7 @@ from skysurf.cooperation.strategies import (
     SpeedContext,
     register_strategy,
 )
+from skysurf.interfaces.states import SoarState
 
 if TYPE_CHECKING:
     from skysurf.guidance.polar_model import PolarModel
@@ -95,8 +96,6 @@ class FlockStrategy(PaperStrategy):
     def search_airspeed_mps(self, polar: PolarModel, ctx: SpeedContext) -> float:
         """The chosen search speed; on the way to a lift, best glide (faster in sink): the
         thermal's life is running."""
-        from skysurf.interfaces.states import SoarState
-
         sink = min(ctx.netto_mps, 0.0)
         if ctx.state is not SoarState.GO_TO_MAPPED_LIFT and ctx.formation_lag_m > self.catch_up_m:
             return polar.speed_to_fly_mps(self.catch_up_macready_mps, netto_mps=sink)
