@@ -282,9 +282,11 @@ def fly_glide(
 class _Flights:
     """Every glide of one polar: same airframe, altitude and durations; each flown once."""
 
-    def __init__(self, airframe: Airframe, *, alt_m: float, settle_s: float, measure_s: float):
+    def __init__(
+        self, airframe: Airframe, *, alt_m: float, settle_s: float, measure_s: float, fdm_hz: int
+    ):
         self.airframe = airframe
-        self.kw = {"alt_m": alt_m, "settle_s": settle_s, "measure_s": measure_s}
+        self.kw = {"alt_m": alt_m, "settle_s": settle_s, "measure_s": measure_s, "fdm_hz": fdm_hz}
         self.flown: dict[tuple[float, float], GlideSample] = {}
 
     def __call__(self, airspeed_mps: float, bank_rad: float = 0.0) -> GlideSample:
@@ -399,8 +401,10 @@ def fly_polar(
     settle_s: float = SETTLE_S,
     measure_s: float = MEASURE_S,
     circling_bank_rad: float | None = None,
+    fdm_hz: int = FDM_HZ,
 ) -> Polar:
-    """Fly an airframe's glide polar in JSBSim (default: the bundled Phoenix 2400).
+    """Fly an airframe's glide polar in JSBSim (default: the bundled Phoenix 2400), every
+    glide at `fdm_hz` (the scenario's FDM rate: the polar is the one the mission flies).
 
     1. straight glides at `speeds_mps` (default 6-16 m/s every 1 m/s);
     2. the stall: bisection on the commanded speed down to STALL_RESOLUTION_MPS;
@@ -416,7 +420,7 @@ def fly_polar(
     speeds = DEFAULT_SPEEDS_MPS if speeds_mps is None else tuple(float(v) for v in speeds_mps)
     if not speeds or min(speeds) <= 0.0:
         raise ValueError("speeds_mps must hold positive airspeeds")
-    fly = _Flights(af, alt_m=alt_m, settle_s=settle_s, measure_s=measure_s)
+    fly = _Flights(af, alt_m=alt_m, settle_s=settle_s, measure_s=measure_s, fdm_hz=fdm_hz)
     for v in speeds:
         fly(v)
     steady = [s for s in fly.samples(0.0) if s.steady]
@@ -454,7 +458,7 @@ def fly_polar(
         start_alt_m=float(alt_m),
         settle_s=float(settle_s),
         measure_s=float(measure_s),
-        fdm_hz=FDM_HZ,
+        fdm_hz=int(fdm_hz),
         samples=fly.samples(0.0),
         circling_samples=fly.samples(circling_bank_rad),
         stall_mps=stall.airspeed_mps,

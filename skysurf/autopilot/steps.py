@@ -150,10 +150,14 @@ def measure_step(
     *,
     gains: dict[str, float] | None = None,
     record_factor: float = 3.0,
+    fdm_hz: int = 120,
 ) -> StepResult:
-    """Fly one channel's step test in JSBSim and measure it with control.step_info."""
+    """Fly one channel's step test in JSBSim at `fdm_hz` (a multiple of RECORD_HZ) and
+    measure it with control.step_info."""
+    if fdm_hz % RECORD_HZ:
+        raise ValueError(f"fdm_hz {fdm_hz} is not a multiple of the record rate {RECORD_HZ} Hz")
     spec = SPECS[channel]
-    glider = Glider(aircraft, name=f"step-{channel}")
+    glider = Glider(aircraft, fdm_hz=fdm_hz, name=f"step-{channel}")
     ap = Autopilot(glider)
     if gains:
         ap.set_gains(gains)

@@ -79,6 +79,19 @@ def add_aircraft(p: argparse.ArgumentParser) -> None:
     p.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
 
 
+def add_fdm_hz(p: argparse.ArgumentParser) -> None:
+    from skysurf.interfaces.rates import Rates
+
+    default = Rates().fdm_hz
+    p.add_argument(
+        "--fdm-hz",
+        type=int,
+        default=default,
+        metavar="HZ",
+        help=f"JSBSim's rate, as the scenario's [rates] fdm_hz (default {default})",
+    )
+
+
 def add_out(p: argparse.ArgumentParser, what: str = "output folder") -> None:
     p.add_argument("--out", metavar="DIR", default=None, help=what)
 
@@ -135,6 +148,15 @@ def int_list(text: str, option: str, *, minimum: int = 0) -> tuple[int, ...]:
         return parse_int_list(text, minimum=minimum)
     except ValueError as exc:
         raise InputError(WHERE, str(exc), key=option) from None
+
+
+def fdm_hz(args: argparse.Namespace, *, multiple_of: int = 1) -> int:
+    """`--fdm-hz`, checked: positive and a multiple of `multiple_of` (a recording rate)."""
+    hz = args.fdm_hz
+    if hz <= 0 or hz % multiple_of:
+        need = "positive" if multiple_of == 1 else f"a positive multiple of {multiple_of}"
+        raise InputError(WHERE, f"must be {need} (got {hz})", key="--fdm-hz")
+    return hz
 
 
 def fleet_sizes(args: argparse.Namespace, default: str) -> tuple[int, ...]:

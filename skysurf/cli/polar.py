@@ -11,6 +11,7 @@ from skysurf.cli._common import say, say_json
 def register(sub) -> None:
     pol = sub.add_parser("polar", help="fly the glide polar in JSBSim")
     opt.add_aircraft(pol)
+    opt.add_fdm_hz(pol)
     opt.add_json(pol)
     pol.set_defaults(func=cmd)
 
@@ -18,7 +19,7 @@ def register(sub) -> None:
 def cmd(args: argparse.Namespace) -> int:
     from skysurf.autopilot.polar import fly_polar
 
-    polar = fly_polar(args.aircraft)
+    polar = fly_polar(args.aircraft, fdm_hz=opt.fdm_hz(args))
     if args.json:
         say_json(polar.to_dict())
     else:

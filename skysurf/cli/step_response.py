@@ -20,6 +20,7 @@ def register(sub) -> None:
         help="the channel, as `tune` takes it (yaw and all fly the tests their gains act on)",
     )
     opt.add_aircraft(st)
+    opt.add_fdm_hz(st)
     opt.add_json(st)
     st.add_argument("--plot", metavar="FILE", default=None, help="write a PNG of the response")
     opt.add_force(st)
@@ -33,19 +34,19 @@ def _plot_path(plot: str, channel: str, several: bool) -> Path:
 
 def cmd(args: argparse.Namespace) -> int:
     from skysurf.autopilot.channels import steps_of
+    from skysurf.autopilot.steps import RECORD_HZ, measure_step, plot_step
 
     channel = names.check(names.channels(), args.channel, "--channel")
+    hz = opt.fdm_hz(args, multiple_of=RECORD_HZ)
     tests = steps_of(channel)
     several = len(tests) > 1
     plots = {}
     if args.plot:
         for ch in tests:
             plots[ch] = opt.claim_output(_plot_path(args.plot, ch, several), args.force, "--plot")
-    from skysurf.autopilot.steps import measure_step, plot_step
-
     results = []
     for ch in tests:
-        result = measure_step(ch, args.aircraft)
+        result = measure_step(ch, args.aircraft, fdm_hz=hz)
         if ch in plots:
             plot_step(result, plots[ch])
         results.append(result)

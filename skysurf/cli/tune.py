@@ -4,6 +4,7 @@
 from __future__ import annotations
 
 import argparse
+import math
 from pathlib import Path
 
 from skysurf.cli import names
@@ -29,6 +30,7 @@ def register(subparsers) -> None:
     p.add_argument("--budget", type=int, default=200, help="episodes (default 200)")
     opt.add_seed(p, help="seed of the tuner (default 1)")
     opt.add_aircraft(p)
+    opt.add_fdm_hz(p)
     opt.add_out(p)
     opt.add_force(p)
     opt.add_json(p)
@@ -47,6 +49,10 @@ def _check(args: argparse.Namespace) -> tuple[str, str, int]:
     from skysurf.tuning.methods import tuning_method
 
     tuning_method(method, where=f"{_WHERE}: --method")  # not installed: what to install
+    from skysurf.autopilot.steps import RECORD_HZ
+    from skysurf.tuning.episode import EpisodeConfig
+
+    opt.fdm_hz(args, multiple_of=math.lcm(RECORD_HZ, EpisodeConfig().record_hz))
     return channel, method, seed
 
 
@@ -61,7 +67,7 @@ def cmd(args: argparse.Namespace) -> int:
         out = opt.claim_output(Path(args.out), args.force)
     else:
         out = free_run_dir(Path(f"runs/tune_{channel}_{method}_s{seed}"))
-    s = tune_to_folder(channel, method, args.budget, seed, airframe, out)
+    s = tune_to_folder(channel, method, args.budget, seed, airframe, out, fdm_hz=args.fdm_hz)
     if args.json:
         say_json({"out": str(out), **s.summary})
         return 0

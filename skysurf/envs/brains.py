@@ -47,7 +47,7 @@ def own_pilot(scenario, scenario_path, index: int) -> Pilot:
         folder,
         Rates(r.fdm_hz, r.wind_hz, r.guidance_hz, r.decision_hz),
         GeodeticOrigin(sc.region.origin_lat_deg, sc.region.origin_lon_deg, sc.region.ground_alt_m),
-        polar_model(folder),
+        polar_model(folder, r.fdm_hz),
         STRATEGIES.get(sc.strategy),
         Polygon(sc.region.polygon_m),
         zones if len(zones) else None,

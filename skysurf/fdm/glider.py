@@ -103,7 +103,6 @@ class Glider:
         self._lon0_rad = math.radians(self.origin.lon_deg)
         self._fdm = self._load()
         self._pm = self._fdm.get_property_manager()
-        self._fdm.set_dt(self.dt_s)
         for path, code in INTEGRATORS.items():
             self._fdm[path] = code
         if seed is not None:
@@ -123,12 +122,19 @@ class Glider:
 
     # ---- loading -------------------------------------------------------------------------
     def _load(self):
+        """A new FGFDMExec with the model loaded at this glider's time step.
+
+        The step is set BEFORE the model loads: JSBSim's FCS components (PIDs, filters,
+        integrators, the battery's among them) take their dt when they are built, so a step
+        set afterwards moves the rigid body but leaves them integrating with 1/120 s.
+        """
         af = self.airframe
         exc_line = "JSBSim could not load it"
         with captured_native_output() as out:
             try:
                 fdm = jsbsim.FGFDMExec(str(af.folder.parent))
                 fdm.set_debug_level(0)
+                fdm.set_dt(self.dt_s)
                 ok = fdm.load_model_with_paths(
                     af.name,
                     str(af.folder.parent),

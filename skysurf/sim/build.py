@@ -43,17 +43,18 @@ __all__ = [
     "polar_model",
 ]
 
-_POLARS: dict[tuple[str, float], PolarModel] = {}
+_POLARS: dict[tuple[str, float, int], PolarModel] = {}
 
 
-def polar_model(aircraft_dir: Path) -> PolarModel:
-    """The flown polar of an airframe folder, flown once per process (about 2 s)."""
+def polar_model(aircraft_dir: Path, fdm_hz: int = 120) -> PolarModel:
+    """The flown polar of an airframe folder at the mission's FDM rate, flown once per
+    process (about 2 s)."""
     from skysurf.autopilot.polar import fly_polar
 
     xml = aircraft_dir / f"{aircraft_dir.name}.xml"
-    key = (str(aircraft_dir.resolve()), xml.stat().st_mtime)
+    key = (str(aircraft_dir.resolve()), xml.stat().st_mtime, int(fdm_hz))
     if key not in _POLARS:
-        _POLARS[key] = PolarModel.from_polar(fly_polar(aircraft_dir))
+        _POLARS[key] = PolarModel.from_polar(fly_polar(aircraft_dir, fdm_hz=fdm_hz))
     return _POLARS[key]
 
 

@@ -80,7 +80,7 @@ class Mission:
         self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
         gains_path = resolve_gains_file(sc, self.path)
         self.start_gains = load_gains(gains_path) if gains_path is not None else None
-        self.polar = polar_model(self.aircraft_dir)
+        self.polar = polar_model(self.aircraft_dir, self.rates.fdm_hz)
         fleet = FleetContext(
             sc,
             self.aircraft_dir,

@@ -40,6 +40,7 @@ _TWO_PI = 2.0 * math.pi
 class EpisodeConfig:
     """Rates and caps of an episode."""
 
+    fdm_hz: int = 120  # the FDM rate the episode and its step checks fly at
     record_hz: int = 40  # response sampling (divides fdm_hz)
     guidance_hz: int = 10  # commands, path guidance and gusts (divides record_hz)
     error_cap: float = 5.0  # a sample's normalised error counts at most this much
@@ -193,7 +194,9 @@ def fly_episode(
     """Fly `reference` with `gains` (others at the airframe's defaults) and score it."""
     cfg = config or EpisodeConfig()
     af = airframe if isinstance(airframe, Airframe) else resolve_airframe(airframe)
-    glider = Glider(af, name="tuning")
+    if cfg.fdm_hz % cfg.record_hz:
+        raise ValueError(f"record_hz {cfg.record_hz} does not divide fdm_hz {cfg.fdm_hz}")
+    glider = Glider(af, fdm_hz=cfg.fdm_hz, name="tuning")
     ap = Autopilot(glider)
     if gains:
         ap.set_gains(gains)

@@ -86,6 +86,7 @@ class PeriodicTuner:
         """Tune if a horizon has passed; the new gains (already applied) or None."""
         if not self.due(t_s):
             return None
+        from skysurf.tuning.episode import EpisodeConfig
         from skysurf.tuning.runner import tune
 
         cfg = self.config
@@ -108,6 +109,7 @@ class PeriodicTuner:
             airframe=glider.airframe,
             start_gains=autopilot.gains(),
             reference=ref,
+            episode=EpisodeConfig(fdm_hz=glider.fdm_hz),
             check_steps=cfg.check_steps,
         )
         before, after = result.start_train_aggregate, result.train_aggregate

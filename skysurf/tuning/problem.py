@@ -33,9 +33,13 @@ from skysurf.tuning.space import SearchSpace
 OVER_BUDGET = 1e3  # objective and violation of a request past the budget (never flown)
 
 
-def step_check(gains: Mapping[str, float], airframe, channels=tuple(SPECS)) -> list[dict]:
-    """The given channels' step tests flown with `gains` (the full set): metrics and `ok`."""
-    return [measure_step(ch, airframe, gains=dict(gains)).to_dict() for ch in channels]
+def step_check(
+    gains: Mapping[str, float], airframe, channels=tuple(SPECS), *, fdm_hz: int = 120
+) -> list[dict]:
+    """The given channels' step tests flown with `gains` (the full set) at `fdm_hz`."""
+    return [
+        measure_step(ch, airframe, gains=dict(gains), fdm_hz=fdm_hz).to_dict() for ch in channels
+    ]
 
 
 def violation(steps: list[dict]) -> float:
@@ -117,7 +121,9 @@ class TuningProblem:
         t1 = time.perf_counter()
         steps = []
         if self.constrained:
-            steps = step_check(gains, self.airframe, STEP_TESTS[self.channel])
+            steps = step_check(
+                gains, self.airframe, STEP_TESTS[self.channel], fdm_hz=self.episode.fdm_hz
+            )
         self.episode_wall_s.append(t1 - t0)
         self.check_wall_s.append(time.perf_counter() - t1)
         v = violation(steps) if not ep.diverged else max(violation(steps), 1.0)

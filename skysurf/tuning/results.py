@@ -50,13 +50,14 @@ def select_best(
         if check_steps:
             full = dict(problem.start_gains)
             full.update(gains)
-            steps = step_check(full, problem.airframe)
+            steps = step_check(full, problem.airframe, fdm_hz=problem.episode.fdm_hz)
             checked += 1
             if not all(s["ok"] for s in steps):
                 continue
         return Selection(int(row["eval"]), gains, float(row["aggregate"]), steps, checked)
     start = {n: float(problem.start_gains[n]) for n in names}
-    steps = step_check(problem.start_gains, problem.airframe) if check_steps else []
+    hz = problem.episode.fdm_hz
+    steps = step_check(problem.start_gains, problem.airframe, fdm_hz=hz) if check_steps else []
     return Selection(-1, start, math.nan, steps, checked)
 
 

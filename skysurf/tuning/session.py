@@ -33,10 +33,19 @@ class TuningSession:
 
 
 def tune_to_folder(
-    channel: str, method: str, budget: int, seed: int, airframe: Airframe, out_dir: Path
+    channel: str,
+    method: str,
+    budget: int,
+    seed: int,
+    airframe: Airframe,
+    out_dir: Path,
+    *,
+    fdm_hz: int = 120,
 ) -> TuningSession:
-    """Tune `channel` with `method` and write the session's folder (created if missing)."""
+    """Tune `channel` with `method` at `fdm_hz` and write the session's folder (created if
+    missing)."""
     from skysurf.atomic import write_atomic, write_json
+    from skysurf.tuning.episode import EpisodeConfig
     from skysurf.tuning.gains_io import write_gains
     from skysurf.tuning.plots import plot_before_after
     from skysurf.tuning.problem import TuningProblem
@@ -44,8 +53,9 @@ def tune_to_folder(
     from skysurf.tuning.runner import tune
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    result = tune(channel, method, budget, seed, airframe=airframe)
-    judge = TuningProblem(channel, 1, airframe=airframe, start_gains=None)
+    episode = EpisodeConfig(fdm_hz=fdm_hz)
+    result = tune(channel, method, budget, seed, airframe=airframe, episode=episode)
+    judge = TuningProblem(channel, 1, airframe=airframe, start_gains=None, episode=episode)
     before = judge.fly(result.start_gains, HELD_OUT, record=True)
     after = judge.fly(result.best_gains, HELD_OUT, record=True)
     provenance = {

@@ -100,3 +100,19 @@ def test_heavier_copy_polar_through_the_cli(airframe_copy):
     heavy = json.loads(r.stdout)
     for key in ("stall_mps", "min_sink_speed_mps"):
         assert heavy[key] / base[key] / math.sqrt(1.2) == pytest.approx(1.0, abs=0.05)
+
+
+@pytest.mark.parametrize(
+    ("command", "hz", "words"),
+    [
+        ("polar", "0", "must be positive"),
+        ("step-response", "100", "a positive multiple of 60"),
+    ],
+)
+def test_bad_fdm_hz_is_one_line(command, hz, words):
+    extra = ("--channel", "roll") if command != "polar" else ()
+    r = run_cli(command, *extra, "--fdm-hz", hz)
+    assert r.returncode == 2
+    lines = r.stderr.strip().splitlines()
+    assert len(lines) == 1, r.stderr
+    assert "--fdm-hz" in lines[0] and words in lines[0]
