@@ -385,7 +385,10 @@ def _event_lines(
 def _title(run: RunFolder) -> str:
     sc = run.scenario
     n = run.summary.n_gliders if run.finished else run.telemetry["glider_id"].nunique()
-    return f"skysurf {sc.name} / {sc.strategy} / seed {sc.seed} / {n} gliders"
+    title = f"skysurf {sc.name} / {sc.strategy} / seed {sc.seed} / {n} gliders"
+    if sc.atmosphere.turbulence != "none":
+        title = f"{title} / {sc.atmosphere.label()}"
+    return title
 
 
 def write_acmi(run_dir: str | Path, *, frame_s: float | None = None) -> Path:

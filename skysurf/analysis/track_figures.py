@@ -225,7 +225,11 @@ def altitude_energy_figure(run: RunFolder) -> Figure:
         for s in sorted(states_seen, key=lambda s: order.index(s) if s in order else 99)
     ]
     fig.legend(handles=handles, loc="outside lower center", ncol=min(6, len(handles)), fontsize=8)
-    fig.suptitle(figure_title(run, "Altitude and total energy"), fontsize=10)
+    title = figure_title(run, "Altitude and total energy")
+    atmosphere = run.scenario.atmosphere
+    if atmosphere.turbulence != "none":
+        title = f"{title}, {atmosphere.label()}"  # the air the altitudes were flown in
+    fig.suptitle(title, fontsize=10)
     return fig
 
 

@@ -455,6 +455,42 @@ class WindConfig(_Section):
     lean_rise_mps: Float | None = Field(None, gt=0.0)
 
 
+TurbulenceLevel = Literal["none", "light", "moderate"]
+TurbulenceModel = Literal["milspec", "tustin"]
+# the milspec's levels (MIL-F-8785C Fig. 7 and 9, as JSBSim's FGWinds documents them):
+# (probability-of-exceedance curve, wind at 20 ft in m/s: 15 kt light, 30 kt moderate)
+TURBULENCE_LEVELS = {"light": (3, 15 * 0.514444), "moderate": (4, 30 * 0.514444)}
+
+
+class AtmosphereConfig(_Section):
+    """[atmosphere]: JSBSim's own turbulence (FGWinds' Dryden forms, docs/sensing.md). Each
+    glider's gusts are seeded from the scenario seed; "none" leaves JSBSim's air untouched."""
+
+    turbulence: TurbulenceLevel = "none"  # the milspec level: none, light or moderate
+    turbulence_model: TurbulenceModel = "milspec"  # JSBSim's turb-type 3 (milspec) or 4 (tustin)
+    # the probability-of-exceedance curve 1..7 above 2000 ft (unset: light 3, moderate 4)
+    severity: Int | None = Field(None, ge=1, le=7)
+    # the wind at 20 ft that sets the intensity below 1000 ft (unset: light 7.7, moderate 15.4)
+    wind_at_20ft_mps: Float | None = Field(None, ge=0.0)
+
+    def resolved(self) -> tuple[int, float] | None:
+        """(severity, wind at 20 ft in m/s) of the level with its overrides; None for "none"."""
+        if self.turbulence == "none":
+            return None
+        severity, w20 = TURBULENCE_LEVELS[self.turbulence]
+        return (
+            self.severity if self.severity is not None else severity,
+            self.wind_at_20ft_mps if self.wind_at_20ft_mps is not None else w20,
+        )
+
+    def label(self) -> str:
+        """One line for figure titles and replays ("turbulence light (milspec 3, W20 7.7 m/s)")."""
+        r = self.resolved()
+        if r is None:
+            return "no turbulence"
+        return f"turbulence {self.turbulence} ({self.turbulence_model} {r[0]}, W20 {r[1]:.1f} m/s)"
+
+
 class SoaringConfig(_Section):
     """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset (Z_min
     and Z_max are the paper's; the rest are skysurf's readings of it, docs/design.md)."""
@@ -606,6 +642,7 @@ class Scenario(_Section):
     thermals: ThermalsConfig = ThermalsConfig()
     targets: TargetsConfig = TargetsConfig()
     wind: WindConfig = WindConfig()
+    atmosphere: AtmosphereConfig = AtmosphereConfig()
     soaring: SoaringConfig = SoaringConfig()
     output: OutputConfig = OutputConfig()
     no_fly: tuple[NoFlyZone, ...] = ()

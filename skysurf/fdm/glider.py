@@ -3,8 +3,9 @@
 The adapter is the only place (with the rest of `skysurf.fdm`) that imports jsbsim or sees
 feet. It loads any airframe folder, checks the property catalogue, silences JSBSim's own
 output, sets initial conditions in the local east-north-up frame, injects the air-mass wind,
-and guards the state: a glider that stops being finite or leaves the envelope raises
-`FDMDivergedError` instead of flying NaNs. Hot-path access uses cached property nodes.
+sets JSBSim's own turbulence if asked (`skysurf.fdm.turbulence`), and guards the state: a
+glider that stops being finite or leaves the envelope raises `FDMDivergedError` instead of
+flying NaNs. Hot-path access uses cached property nodes.
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ from skysurf.errors import AirframeError, FDMDivergedError
 from skysurf.fdm.airframe import Airframe, resolve_airframe
 from skysurf.fdm.catalogue import BY_KEY, CATALOGUE, PropertySpec
 from skysurf.fdm.quiet import captured_native_output
+from skysurf.fdm.turbulence import Turbulence
 from skysurf.geo import GeodeticOrigin
 from skysurf.interfaces.state import GliderState
 from skysurf.units import FT_PER_M, KG_PER_SLUG, M_PER_FT
@@ -90,6 +92,7 @@ class Glider:
         seed: int | None = None,
         battery_wh: float | None = None,
         extra_properties: Iterable[PropertySpec] = (),
+        turbulence: Turbulence | None = None,
     ):
         if fdm_hz <= 0:
             raise ValueError("fdm_hz must be positive")
@@ -107,6 +110,10 @@ class Glider:
             self._fdm[path] = code
         if seed is not None:
             self._fdm["simulation/randomseed"] = int(seed) % 2**31
+        self.turbulence = turbulence
+        if turbulence is not None:
+            for path, value in turbulence.properties().items():
+                self._fdm[path] = value
         self._nodes: dict[str, _Node] = {}
         for spec in (*CATALOGUE, *extra_properties):
             self._nodes[spec.key] = self._node(spec.path, spec.to_si)
@@ -353,6 +360,15 @@ class Glider:
             g[18](),
             g[19](),
             g[20](),
+        )
+
+    def turbulence_enu_mps(self) -> tuple[float, float, float]:
+        """JSBSim's turbulence velocity now (east, north, up; m/s): zero without turbulence."""
+        f = self._fdm
+        return (
+            f["atmosphere/turb-east-fps"] * M_PER_FT,
+            f["atmosphere/turb-north-fps"] * M_PER_FT,
+            -f["atmosphere/turb-down-fps"] * M_PER_FT,
         )
 
     def mass_kg(self) -> float:

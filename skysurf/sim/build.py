@@ -21,6 +21,7 @@ from skysurf.autopilot.autopilot import Autopilot
 from skysurf.cooperation.patterns import LEVEL1_REPERTOIRE, Pattern
 from skysurf.cooperation.strategies import Strategy
 from skysurf.fdm.glider import Glider, InitialState
+from skysurf.fdm.turbulence import Turbulence
 from skysurf.geo import GeodeticOrigin
 from skysurf.guidance.polar_model import PolarModel
 from skysurf.interfaces.control import Command
@@ -214,6 +215,16 @@ def _tuner(sc, name: str):
     return PeriodicTuner(cfg, name=name)
 
 
+def glider_turbulence(sc, name: str) -> Turbulence | None:
+    """The JSBSim turbulence of one glider (None without it), its gusts on a keyed seed."""
+    resolved = sc.atmosphere.resolved()
+    if resolved is None:
+        return None
+    severity, w20 = resolved
+    seed = jsbsim_seed(sc.seed, f"turbulence/{name}")
+    return Turbulence(sc.atmosphere.turbulence_model, severity, w20, seed)
+
+
 def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
     """Glider ``i`` (0-based) at its start: FDM placed at best-glide speed, autopilot with the
     scenario's gains, pilot configured from the scenario and the airframe."""
@@ -226,6 +237,7 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
         name=name,
         seed=jsbsim_seed(sc.seed, name),
         battery_wh=sc.aircraft.battery_wh,
+        turbulence=glider_turbulence(sc, name),
     )
     alt = start.alt_m if start.alt_m is not None else sc.gliders.start_alt_m
     heading = math.radians(start.heading_deg or 0.0)

@@ -1,0 +1,42 @@
+"""[atmosphere]: the turbulence levels and their overrides."""
+
+from __future__ import annotations
+
+import pytest
+
+from skysurf.config.loader import bundled_scenarios_dir, load_scenario, parse_scenario
+from skysurf.errors import InputError
+from skysurf.sim.build import glider_turbulence
+
+
+def test_levels_resolve_to_the_milspec_and_overrides_win():
+    sc = parse_scenario({"name": "t"}, "t")
+    assert sc.atmosphere.turbulence == "none" and sc.atmosphere.resolved() is None
+    assert glider_turbulence(sc, "glider-1") is None
+    light = parse_scenario({"name": "t", "atmosphere": {"turbulence": "light"}}, "t")
+    assert light.atmosphere.resolved() == (3, pytest.approx(7.7167, abs=1e-3))
+    mod = parse_scenario(
+        {"name": "t", "atmosphere": {"turbulence": "moderate", "severity": 5}}, "t"
+    ).atmosphere
+    assert mod.resolved() == (5, pytest.approx(15.433, abs=1e-3))
+    assert "moderate" in mod.label() and "milspec 5" in mod.label()
+    t1, t2 = glider_turbulence(light, "glider-1"), glider_turbulence(light, "glider-2")
+    assert t1.seed != t2.seed and t1 == glider_turbulence(light, "glider-1")
+
+
+def test_paper_turbulent_is_paper_with_light_turbulence():
+    paper = load_scenario(bundled_scenarios_dir() / "paper.toml").model_dump()
+    turb = load_scenario(bundled_scenarios_dir() / "paper_turbulent.toml").model_dump()
+    assert turb.pop("atmosphere")["turbulence"] == "light"
+    paper.pop("atmosphere")
+    for key in ("name", "description"):
+        paper.pop(key), turb.pop(key)
+    assert paper == turb
+
+
+@pytest.mark.parametrize(
+    "bad", [{"turbulence": "severe"}, {"severity": 8}, {"wind_at_20ft_mps": -1.0}, {"x": 1}]
+)
+def test_bad_atmosphere_names_the_key(bad):
+    with pytest.raises(InputError, match="atmosphere"):
+        parse_scenario({"name": "t", "atmosphere": bad}, "t")
