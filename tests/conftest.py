@@ -17,6 +17,7 @@ in a subprocess is placed by the tables). ``pytest -q`` runs every tier.
 from __future__ import annotations
 
 import fnmatch
+import os
 import resource
 import shutil
 import time
@@ -169,6 +170,23 @@ def pytest_terminal_summary(terminalreporter):
 
 
 # ---- fixtures -------------------------------------------------------------------------------
+
+
+@pytest.fixture(scope="session", autouse=True)
+def polar_cache_dir(tmp_path_factory):
+    """One polar cache for the whole session (xdist workers share it), never the user's:
+    every mission and subprocess of the session flies each polar once."""
+    base = tmp_path_factory.getbasetemp()
+    if os.environ.get("PYTEST_XDIST_WORKER"):
+        base = base.parent  # the session's folder, above each worker's
+    folder = base / "skysurf-cache"
+    old = os.environ.get("SKYSURF_CACHE_DIR")
+    os.environ["SKYSURF_CACHE_DIR"] = str(folder)
+    yield folder
+    if old is None:
+        os.environ.pop("SKYSURF_CACHE_DIR", None)
+    else:
+        os.environ["SKYSURF_CACHE_DIR"] = old
 
 
 @pytest.fixture

@@ -48,14 +48,16 @@ _POLARS: dict[tuple[str, float, int], PolarModel] = {}
 
 
 def polar_model(aircraft_dir: Path, fdm_hz: int = 120) -> PolarModel:
-    """The flown polar of an airframe folder at the mission's FDM rate, flown once per
-    process (about 2 s)."""
-    from skysurf.autopilot.polar import fly_polar
+    """The flown polar of an airframe folder at the mission's FDM rate: read from the disk
+    cache (`skysurf.autopilot.polar_cache`), else flown once (about 2 s) and cached."""
+    from skysurf.autopilot.polar_cache import cached_polar
+    from skysurf.fdm.airframe import resolve_airframe
 
     xml = aircraft_dir / f"{aircraft_dir.name}.xml"
     key = (str(aircraft_dir.resolve()), xml.stat().st_mtime, int(fdm_hz))
     if key not in _POLARS:
-        _POLARS[key] = PolarModel.from_polar(fly_polar(aircraft_dir, fdm_hz=fdm_hz))
+        polar, _ = cached_polar(resolve_airframe(aircraft_dir), fdm_hz=fdm_hz)
+        _POLARS[key] = PolarModel.from_polar(polar)
     return _POLARS[key]
 
 
