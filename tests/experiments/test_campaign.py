@@ -11,6 +11,7 @@ import json
 import shutil
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -227,6 +228,65 @@ def test_dask_local_cluster_gives_the_same_runs(campaign, tmp_path):
     pd.testing.assert_frame_equal(_untimed(result.runs), _untimed(campaign.runs))
     pd.testing.assert_frame_equal(result.gliders, campaign.gliders)
     assert _summaries(out) == _summaries(campaign.out_dir)
+
+
+def _start(args: list[str], log: Path) -> subprocess.Popen:
+    dask_cli = Path(sys.executable).with_name("dask")  # what `pip install skysurf[dask]` puts
+    assert dask_cli.is_file(), f"no dask command beside {sys.executable}"
+    with open(log, "w") as fh:
+        return subprocess.Popen([str(dask_cli), *args], stdout=fh, stderr=subprocess.STDOUT)
+
+
+def test_a_real_dask_cluster_gives_the_same_runs(campaign, tmp_path):
+    """As a user with a cluster: `dask scheduler`, two `dask worker` processes, and
+    `skysurf campaign --executor dask --address`; its runs equal the process pool's."""
+    import distributed
+
+    sched_file = tmp_path / "scheduler.json"
+    procs = [
+        _start(
+            ["scheduler", "--host", "127.0.0.1", "--port", "0", "--no-dashboard",
+             "--scheduler-file", str(sched_file)],
+            tmp_path / "scheduler.log",
+        )
+    ]  # fmt: skip
+    try:
+        for _ in range(600):
+            if sched_file.is_file() and sched_file.stat().st_size:
+                break
+            assert procs[0].poll() is None, (tmp_path / "scheduler.log").read_text()
+            time.sleep(0.1)
+        address = json.loads(sched_file.read_text())["address"]
+        for k in range(2):
+            procs.append(
+                _start(
+                    ["worker", address, "--nthreads", "1", "--no-dashboard",
+                     "--name", f"w{k}"],
+                    tmp_path / f"worker{k}.log",
+                )
+            )  # fmt: skip
+        with distributed.Client(address, timeout="30s") as client:
+            client.wait_for_workers(2, timeout=120)
+        out = tmp_path / "cluster"
+        r = subprocess.run(
+            [sys.executable, "-m", "skysurf", "campaign", str(QUICK), "--gliders", "1",
+             "--strategies", ",".join(STRATEGIES), "--seeds", "1-2", "--duration-h", "0.02",
+             "--executor", "dask", "--address", address, "--out", str(out), "--quiet"],
+            capture_output=True, text=True, timeout=600,
+        )  # fmt: skip
+    finally:
+        for p in reversed(procs):
+            p.terminate()
+        for p in procs:
+            try:
+                p.wait(timeout=30)
+            except subprocess.TimeoutExpired:
+                p.kill()
+    assert r.returncode == 0, r.stderr
+    flown = _summaries(out)
+    assert len(flown) == 2 * 2
+    pool = _summaries(campaign.out_dir)
+    assert flown == {k: pool[k] for k in flown}
 
 
 # ---- failures -----------------------------------------------------------------------------
