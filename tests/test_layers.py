@@ -3,8 +3,8 @@
 - no cycle between skysurf's packages (skysurf.X.Y counts as package skysurf.X; every import
   counts, lazy ones inside functions and those only for type checking included);
 - only skysurf/fdm imports jsbsim;
-- the leaf modules (errors, units, seeds, geo, registry, atomic, interfaces) import no other
-  layer;
+- the leaf modules (errors, units, seeds, geo, registry, atomic, spatial, interfaces) import no
+  other layer;
 - the scenario schema (skysurf.config) imports neither the brain (but the strategy registry)
   nor the simulation;
 - a brain package, imported with all its modules, loads neither jsbsim, the FDM, the
@@ -27,7 +27,7 @@ import pytest
 
 ROOT = Path(__file__).resolve().parents[1] / "skysurf"
 BRAIN = ("agent", "cooperation", "guidance", "maps", "planning", "sensors", "interfaces")
-LEAVES = ("errors", "units", "seeds", "geo", "registry", "atomic", "interfaces")
+LEAVES = ("errors", "units", "seeds", "geo", "registry", "atomic", "spatial", "interfaces")
 # what importing a brain package must not load
 NOT_IN_BRAIN = ("jsbsim", "skysurf.fdm", "skysurf.autopilot", "skysurf.sim", "skysurf.world")
 NOT_IN_BRAIN += ("skysurf.config", "skysurf.analysis", "skysurf.experiments", "skysurf.tuning")

@@ -273,7 +273,7 @@ class GlidersConfig(_Section):
     """[gliders]: fleet size, start altitude, optional explicit starts, how unmanaged gliders
     pick their first pattern, and the sweep edge rule."""
 
-    count: Int = Field(4, ge=1, le=6)  # fleet size
+    count: Int = Field(4, ge=1)  # fleet size (any: pairings go through skysurf.spatial)
     start_alt_m: Float = 500.0  # start altitude of every glider without its own
     # explicit starts, one per glider (at least count); unset: spread along the RoI's south
     start: tuple[StartSpec, ...] | None = None

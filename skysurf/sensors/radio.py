@@ -10,9 +10,12 @@ from __future__ import annotations
 import math
 from collections.abc import Sequence
 
+from skysurf.spatial import pairs_within
+
 
 def components(positions_xyz: Sequence[tuple[float, float, float]], range_m: float) -> list[int]:
-    """Component label per glider (equal labels hear each other, relays included)."""
+    """Component label per glider (equal labels hear each other, relays included): the
+    smallest index in its component, whatever the order in which links are found."""
     n = len(positions_xyz)
     parent = list(range(n))
 
@@ -22,15 +25,10 @@ def components(positions_xyz: Sequence[tuple[float, float, float]], range_m: flo
             i = parent[i]
         return i
 
-    r2 = range_m * range_m
-    for i in range(n):
-        xi, yi, zi = positions_xyz[i]
-        for j in range(i + 1, n):
-            xj, yj, zj = positions_xyz[j]
-            if (xi - xj) ** 2 + (yi - yj) ** 2 + (zi - zj) ** 2 <= r2:
-                a, b = find(i), find(j)
-                if a != b:
-                    parent[max(a, b)] = min(a, b)
+    for i, j in pairs_within(positions_xyz, range_m):
+        a, b = find(i), find(j)
+        if a != b:
+            parent[max(a, b)] = min(a, b)
     return [find(i) for i in range(n)]
 
 

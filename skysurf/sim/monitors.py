@@ -15,11 +15,18 @@ from shapely import contains_xy, prepare
 
 from skysurf.runfolder.summary import ConstraintSummary
 from skysurf.sensors import radio
+from skysurf.spatial import INDEX_FROM, pairs_within
 from skysurf.units import G_MPS2
 
 __all__ = ["ConstraintMonitor", "SeparationMonitor", "ZoneMonitor"]
 
 Point3 = tuple[float, float, float]
+
+
+def _widened(radius_m: float) -> float:
+    """A radius a little above `radius_m`: the candidates then hold every pair an exact
+    `math.dist` test below `radius_m` would keep."""
+    return radius_m * (1.0 + 1e-9) + 1e-9
 
 
 @dataclass
@@ -36,19 +43,35 @@ class SeparationMonitor:
     def observe(self, pts: Sequence[tuple[int, Point3]], t_s: float) -> None:
         """The airborne gliders' (index, position) at ``t_s``."""
         r_safe = self.r_safe_m
-        for a in range(len(pts)):
+        for a, b in self._pairs(pts):
             i, pi = pts[a]
-            for b in range(a + 1, len(pts)):
-                j, pj = pts[b]
-                d = math.dist(pi, pj)
-                if d < self.min_separation_m:
-                    self.min_separation_m = d
-                pair = (i, j)
-                if d < r_safe:
-                    if d < self._close.get(pair, (math.inf, 0.0))[0]:
-                        self._close[pair] = (d, t_s)
-                elif pair in self._close and d > 2.0 * r_safe:
-                    self._log(pair)
+            j, pj = pts[b]
+            d = math.dist(pi, pj)
+            if d < self.min_separation_m:
+                self.min_separation_m = d
+            pair = (i, j)
+            if d < r_safe:
+                if d < self._close.get(pair, (math.inf, 0.0))[0]:
+                    self._close[pair] = (d, t_s)
+            elif pair in self._close and d > 2.0 * r_safe:
+                self._log(pair)
+
+    def _pairs(self, pts: Sequence[tuple[int, Point3]]) -> list[tuple[int, int]]:
+        """The (a < b) positions in `pts` to look at, in order: every pair of a small fleet;
+        of a large one, the pairs that can change something (closer than the minimum so far
+        or than 2 R_safe, or an open encounter), found through the spatial index."""
+        n = len(pts)
+        if n < INDEX_FROM or math.isinf(self.min_separation_m):
+            return [(a, b) for a in range(n) for b in range(a + 1, n)]
+        radius = _widened(max(2.0 * self.r_safe_m, self.min_separation_m))
+        found = set(pairs_within([p for _, p in pts], radius, index=True))
+        if self._close:
+            where = {i: a for a, (i, _) in enumerate(pts)}
+            for i, j in self._close:
+                if i in where and j in where:
+                    a, b = where[i], where[j]
+                    found.add((min(a, b), max(a, b)))
+        return sorted(found)
 
     def close(self) -> None:
         """End of the mission: log the encounters still open."""
@@ -111,11 +134,10 @@ class ConstraintMonitor:
         """The airborne gliders' true states, radio components and footprint radii."""
         self.connected += radio.connected(labels)
         pos = [(s.x_m, s.y_m) for s in states]
-        n = len(states)
+        reach = _widened(2.0 * max(radii_m, default=0.0))
         self.overlap += any(
             radio.footprints_overlap(pos[i], radii_m[i], pos[j], radii_m[j])
-            for i in range(n)
-            for j in range(i + 1, n)
+            for i, j in pairs_within(pos, reach)
         )
         for s in states:
             limit = G_MPS2 * math.tan(self.bank_max_rad) / max(s.tas_mps, 1.0)

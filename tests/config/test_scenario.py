@@ -300,10 +300,10 @@ BAD_CASES = {
         "rates.telemetry_hz",
         "must divide guidance_hz=10",
     ),
-    "too many gliders": (
-        'name = "x"\n[gliders]\ncount = 7\n',
+    "no gliders": (
+        'name = "x"\n[gliders]\ncount = 0\n',
         "gliders.count",
-        "less than or equal to 6",
+        "greater than or equal to 1",
     ),
     "unknown strategy": (
         'name = "x"\nstrategy = "greedy"\n',
@@ -479,7 +479,7 @@ def test_overrides_apply_and_revalidate():
 @pytest.mark.parametrize(
     ("overrides", "key"),
     [
-        ({"gliders": 7}, "gliders.count"),
+        ({"gliders": -1}, "gliders.count"),
         ({"gliders": 0}, "gliders.count"),
         ({"strategy": "greedy"}, "strategy"),
         ({"seed": -3}, "seed"),
