@@ -13,6 +13,7 @@ from skysurf.agent.traffic import StackingRules
 from skysurf.cooperation.strategies import STRATEGIES, Strategy
 from skysurf.planning.coverage import SweepRule
 from skysurf.planning.hwh import HwHConfig, ZoneMap
+from skysurf.sensors.thermal_ekf import EkfConfig
 
 if TYPE_CHECKING:  # types only: the brain never loads the schema or the FDM
     from skysurf.config.scenario import Scenario
@@ -55,6 +56,12 @@ class PilotConfig:
     fleet_size: int = 1  # gliders at the start (a formation's lanes)
     airspeed_min_mps: float = 0.0  # the airframe's lowest commanded airspeed
     status_period_s: float = 30.0  # a glider climbing reports its thermal this often
+    # lift sensing: "paper" (the detector and centring law of the paper) or "ekf" (a filtered
+    # netto trigger, and the thermal EKF for centring, go / no-go and what is shared)
+    sensing: str = "paper"
+    ekf_trigger_mps: float = 0.5
+    ekf_trigger_tau_s: float = 3.0
+    ekf: EkfConfig = field(default_factory=EkfConfig)
 
     @classmethod
     def from_scenario(
@@ -91,4 +98,8 @@ class PilotConfig:
             zone_map=zone_map,
             fleet_size=sc.gliders.count,
             airspeed_min_mps=airframe.limits.airspeed_min_mps,
+            sensing=so.sensing,
+            ekf_trigger_mps=so.ekf_trigger_mps,
+            ekf_trigger_tau_s=so.ekf_trigger_tau_s,
+            ekf=EkfConfig(r_mps=so.ekf_r_mps),
         )

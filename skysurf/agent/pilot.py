@@ -25,7 +25,7 @@ from shapely import contains_xy, prepare
 from shapely.geometry import Polygon
 
 from skysurf.agent.config import PilotConfig
-from skysurf.agent.energy import EnergySensor
+from skysurf.agent.energy import EnergySensor, NettoTrigger
 from skysurf.agent.lift_source import lift_source_for
 from skysurf.agent.memory import MissionMemory, MissionMessage
 from skysurf.agent.messages import LiftBroadcast
@@ -34,6 +34,7 @@ from skysurf.agent.rules import Situation, next_state
 from skysurf.agent.separation import SeparationGuard, Zones, turn_rate_rad_s
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
 from skysurf.agent.tasking import TASK_CYCLE, Tasking
+from skysurf.agent.thermal_centring import EkfCentring
 from skysurf.agent.traffic import (
     crowded,
     crowded_circling,
@@ -101,8 +102,22 @@ class Pilot:
         self.circling_since_s = math.inf
         self.transitions: list[Transition] = []
         self.centring = CentringLaw()
+        ekf = cfg.sensing == "ekf"
+        trigger = NettoTrigger(cfg.ekf_trigger_mps, cfg.ekf_trigger_tau_s) if ekf else None
         self.energy = EnergySensor(
-            polar, cfg.guidance_hz, cfg.lift_threshold_mps, cfg.lift_window_s
+            polar, cfg.guidance_hz, cfg.lift_threshold_mps, cfg.lift_window_s, trigger
+        )
+        # ekf sensing: the thermal estimator behind centring, go / no-go and sharing
+        self.thermal_ekf = (
+            EkfCentring(
+                cfg.ekf,
+                polar,
+                self.centring.bank_min_rad,
+                self.centring.bank_max_rad,
+                lag_s=self.energy.vario.lag_s,
+            )
+            if ekf
+            else None
         )
         self.memory = MissionMemory.from_config(cfg, region.bounds)
         self.zones = Zones(cfg.no_fly, cfg.zone_margin_m) if cfg.no_fly else None
@@ -215,6 +230,8 @@ class Pilot:
         """Sense (vario), track the orbit, and return the autopilot command for this tick
         (None while :attr:`flies` is False: the route is followed, nothing is commanded)."""
         self.energy.update(s)
+        if self.thermal_ekf is not None and self.thermal_ekf.active:
+            self.thermal_ekf.update(s, self.energy.netto_mps)
         if self._orbit is not None:
             self._orbit.track(s, self.energy.netto_mps)
         if not self.flies:
@@ -258,7 +275,9 @@ class Pilot:
         radius while chasing weak lift)."""
         st = self.state
         v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
-        if st is SoarState.FIRST_TURN:
+        if self.thermal_ekf is not None and self.thermal_ekf.active:
+            bank = self.thermal_ekf.bank_rad(s, v, self.turn_direction)
+        elif st is SoarState.FIRST_TURN:
             bank = self.turn_direction * self.cfg.circle_bank_rad
         else:
             scale = 2.0 if st is SoarState.CHASE_LIFT else 1.0
@@ -520,7 +539,15 @@ class Pilot:
         self.lift_source.truth = thermals
 
     def _orbit_w_c(self, s: SensedState) -> float | None:
-        return self._orbit.climb_mps(s) if self._orbit is not None else None
+        """The first turn's climb: the orbit's mean climb (paper), or the climb the EKF expects
+        on its best circle (ekf sensing, once the orbit's first 5 s are flown)."""
+        if self._orbit is None:
+            return None
+        w_c = self._orbit.climb_mps(s)
+        if w_c is not None and self.thermal_ekf is not None and self.thermal_ekf.active:
+            v = self.polar.circling_speed_mps(self.cfg.circle_bank_rad)
+            w_c = self.thermal_ekf.best_circle(v)[1]
+        return w_c
 
     def _on_leave(self, s: SensedState, to: SoarState) -> None:
         """Book-keeping when leaving a state: evaluate a first turn, update the lift map."""
@@ -528,13 +555,19 @@ class Pilot:
         if self.state is SoarState.FIRST_TURN and self._orbit is not None:
             w_c = self._orbit_w_c(s)
             x, y = self._core_estimate(s)
+            if self.thermal_ekf is not None and self.thermal_ekf.active:
+                self._core_radius_m = self.thermal_ekf.core_radius_m()
             fid = memory.first_turn_done(x, y, w_c, self._core_radius_m, s.t_s, kept)
             if fid is not None and kept:
                 self._target_feature = fid
         if self.state is SoarState.EXPLOIT:
             climb, full = self._climb_avg()
+            x, y = s.x_m, s.y_m
+            if self.thermal_ekf is not None and self.thermal_ekf.active:
+                est = self.thermal_ekf.estimate()
+                x, y, self._core_radius_m = est.x_m, est.y_m, self.thermal_ekf.core_radius_m()
             self._target_feature = memory.climb_done(
-                self._target_feature, s.x_m, s.y_m, climb, self._core_radius_m, s.t_s
+                self._target_feature, x, y, climb, self._core_radius_m, s.t_s
             )
             # what the others hear: gone if it died or weakened below w_c_min, else going
             gone = full and climb < self.cfg.thresholds.w_c_min_mps
@@ -551,7 +584,11 @@ class Pilot:
             self._target_feature = None
 
     def _core_estimate(self, s: SensedState) -> tuple[float, float]:
-        """Where the evaluation orbit felt the lift (here, without an orbit)."""
+        """Where the evaluation orbit felt the lift (here, without an orbit); with ekf sensing,
+        the EKF's centre."""
+        if self.thermal_ekf is not None and self.thermal_ekf.active:
+            est = self.thermal_ekf.estimate()
+            return est.x_m, est.y_m
         return self._orbit.core_xy() if self._orbit is not None else (s.x_m, s.y_m)
 
     def _switch(self, s: SensedState, to: SoarState, reason: str) -> None:
@@ -568,6 +605,11 @@ class Pilot:
             self.circling_since_s = math.inf
         self._alt_history.clear()
         self._alt_history.append(s.alt_m)
+        if self.thermal_ekf is not None:
+            if to in SOARING and frm not in SOARING:
+                self.thermal_ekf.start(s)  # a new thermal: the estimator starts afresh
+            elif to not in SOARING:
+                self.thermal_ekf.stop()
         if to in CIRCLING:
             centre, radius = (s.x_m, s.y_m), self.cfg.thermal_radius_guess_m
             if to is SoarState.SEARCHING_ORBIT and self._target_feature is not None:

@@ -33,7 +33,7 @@ def _finite(v):
 def load(args: argparse.Namespace):
     """The scenario named on the command line (or the bundled default) with the overrides
     of the options the command has (--gliders, --strategy, --seed, --duration-h,
-    --aircraft, --thermal-model)."""
+    --aircraft, --thermal-model, --sensing)."""
     from pathlib import Path
 
     from skysurf.cli import names
@@ -62,6 +62,11 @@ def load(args: argparse.Namespace):
     if model is not None:
         data = scenario.model_dump()
         data["thermals"]["model"] = names.check(names.thermal_models(), model, "--thermal-model")
+        scenario = parse_scenario(data, source)
+    sensing = getattr(args, "sensing", None)
+    if sensing is not None:
+        data = scenario.model_dump()
+        data["soaring"]["sensing"] = sensing
         scenario = parse_scenario(data, source)
     return scenario, path
 

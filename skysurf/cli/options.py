@@ -75,6 +75,15 @@ def add_thermal_model(p: argparse.ArgumentParser) -> None:
     p.add_argument("--thermal-model", default=None, metavar="NAME", help="thermal model name")
 
 
+def add_sensing(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--sensing",
+        default=None,
+        choices=("paper", "ekf"),
+        help="lift sensing: the paper's detector and centring law, or the thermal EKF",
+    )
+
+
 def add_aircraft(p: argparse.ArgumentParser) -> None:
     p.add_argument("--aircraft", metavar="DIR", default=None, help="airframe folder")
 

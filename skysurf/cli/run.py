@@ -16,6 +16,7 @@ def register(sub) -> None:
     opt.add_seed(run)
     opt.add_duration_h(run)
     opt.add_thermal_model(run)
+    opt.add_sensing(run)
     opt.add_aircraft(run)
     opt.add_out(run, "run folder")
     opt.add_force(run)

@@ -491,6 +491,20 @@ class AtmosphereConfig(_Section):
         return f"turbulence {self.turbulence} ({self.turbulence_model} {r[0]}, W20 {r[1]:.1f} m/s)"
 
 
+class VarioConfig(_Section):
+    """[vario]: the total-energy vario as an instrument of the sensed-state layer (noise, time
+    constant, bias; docs/sensing.md gives the values of a small UAV's vario and their sources).
+    Off by default: the brain then forms dE/dt from its airspeed and altitude, noise-free."""
+
+    instrument: Bool = False  # model the instrument (False: the ideal vario of the paper)
+    noise_mps: Float = Field(0.3, ge=0.0)  # standard deviation of the reading's noise
+    tau_s: Float = Field(1.0, gt=0.0)  # the instrument's first-order time constant
+    bias_mps: Float = 0.1  # a constant error of the reading (polar and compensation errors)
+
+
+Sensing = Literal["paper", "ekf"]
+
+
 class SoaringConfig(_Section):
     """[soaring]: the thresholds of Alg. 1 and the constants the paper leaves unset (Z_min
     and Z_max are the paper's; the rest are skysurf's readings of it, docs/design.md)."""
@@ -518,6 +532,12 @@ class SoaringConfig(_Section):
     # netto above this, for lift_window_s, is lift met
     lift_threshold_mps: Float = Field(0.3, ge=0.0)
     lift_window_s: Float = Field(2.0, gt=0.0)  # how long netto must stay above the threshold
+    # lift sensing: the paper's detector and centring law, or the thermal EKF (docs/sensing.md)
+    sensing: Sensing = "paper"
+    # ekf sensing: lift is met when netto low-passed over ekf_trigger_tau_s exceeds this
+    ekf_trigger_mps: Float = Field(0.5, ge=0.0)
+    ekf_trigger_tau_s: Float = Field(3.0, gt=0.0)
+    ekf_r_mps: Float = Field(0.45, gt=0.0)  # the EKF's netto noise (ArduPilot's SOAR_R)
     # lambda of F3: the weight of the battery energy used
     lambda_penalty: Float = Field(1.0, ge=0.0)
     # T_r: gliders within it hear each other (relayed through connected ones)
@@ -643,6 +663,7 @@ class Scenario(_Section):
     targets: TargetsConfig = TargetsConfig()
     wind: WindConfig = WindConfig()
     atmosphere: AtmosphereConfig = AtmosphereConfig()
+    vario: VarioConfig = VarioConfig()
     soaring: SoaringConfig = SoaringConfig()
     output: OutputConfig = OutputConfig()
     no_fly: tuple[NoFlyZone, ...] = ()

@@ -63,7 +63,9 @@ def _valid(rows):
 def sensed(obs) -> SensedState:
     own = obs["own"]
     if (np.abs(own) == BIG).any():
-        return SensedState(*(unfinite(float(v)) for v in own))
+        s = SensedState(*(unfinite(float(v)) for v in own))
+        # no vario instrument (NaN, stored as BIG like any non-finite value): NaN again
+        return s._replace(vario_mps=math.nan) if math.isinf(s.vario_mps) else s
     return SensedState._make(own.tolist())
 
 

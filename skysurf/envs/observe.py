@@ -6,7 +6,8 @@ it heard, its camera frame and the radio messages it received in the step. The l
 the last decision tick (the brain's maps, traffic and inbox change only there), padded to
 the sizes of :class:`skysurf.envs.config.Padding` (column 0 of each row: 1 if the row
 holds something). Infinities (a track's "not circling since") are stored as +-BIG, so that
-every value is finite and a decoder gets them back exactly.
+every value is finite and a decoder gets them back exactly; so is the NaN of a sensed state
+without a vario instrument (``vario_mps``), which decodes to NaN.
 """
 
 from __future__ import annotations

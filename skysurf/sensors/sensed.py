@@ -3,8 +3,8 @@
 Every state a brain is handed passes through one :class:`StateSensor` per glider, which the
 simulation owns. Sensor models (a vario's noise and bias, GPS noise or dropout, ...) are applied
 here, in order, and nowhere else, so the brain learns of a fault only through what it senses.
-With no models, as today, the sensed state carries the truth's values unchanged: the same
-floats, so a mission flies bit for bit as if the brain read its FDM.
+With no models the sensed state carries the truth's values unchanged (the same floats, and no
+vario reading), so a mission flies bit for bit as if the brain read its FDM.
 """
 
 from __future__ import annotations
@@ -37,7 +37,7 @@ class StateSensor:
 
     def sense(self, truth: GliderState) -> SensedState:
         """What the brain reads at this instant: the truth, through every model in order."""
-        sensed = SensedState._make(truth)
+        sensed = SensedState(*truth)
         for model in self.models:
             sensed = model.apply(sensed, truth)
         return sensed

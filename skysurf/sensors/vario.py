@@ -184,6 +184,33 @@ class TotalEnergyVario:
         self._e_ddot = e_ddot
         return VarioReading(t_s, energy, e_dot, e_ddot)
 
+    def update_reading(self, t_s: float, e_dot_mps: float) -> VarioReading:
+        """Feed an instrument's own dE/dt reading (already lagged by its time constant):
+        e_dot is the reading, e_ddot its smoothed backward difference as in :meth:`update`;
+        the energy height is not known (NaN)."""
+        if not (math.isfinite(e_dot_mps) and math.isfinite(t_s)):
+            raise ValueError(f"TotalEnergyVario: non-finite reading {e_dot_mps!r} at {t_s!r}")
+        n = self._n
+        if n == 0:
+            e_ddot = 0.0
+            self._n = 2
+        else:
+            dt = t_s - self._t_s
+            if not dt > 0.0:
+                raise ValueError(f"TotalEnergyVario: t_s must increase ({t_s!r})")
+            raw_dd = (e_dot_mps - self._e_dot) / dt
+            if n == 2:
+                e_ddot = raw_dd
+                self._n = 3
+            else:
+                a = -math.expm1(-dt / self._tau_s)
+                e_ddot = self._e_ddot + a * (raw_dd - self._e_ddot)
+        self._t_s = t_s
+        self._energy = math.nan
+        self._e_dot = e_dot_mps
+        self._e_ddot = e_ddot
+        return VarioReading(t_s, math.nan, e_dot_mps, e_ddot)
+
 
 # --------------------------------------------------------------------------------------------
 # Lift detector

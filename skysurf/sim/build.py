@@ -30,6 +30,7 @@ from skysurf.interfaces.state import SensedState
 from skysurf.planning.hwh import HwHConfig, ZoneMap
 from skysurf.seeds import jsbsim_seed, stream
 from skysurf.sensors.sensed import StateSensor
+from skysurf.sensors.vario_model import VarioInstrument, VarioSpec
 from skysurf.world.targets import Target, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import Thermal, spawn_source_thermals, spawn_thermals
 
@@ -255,7 +256,18 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
     ap = Autopilot(g)
     if ctx.start_gains:
         ap.set_gains(ctx.start_gains)
-    return GliderRun(i, g, ap, build_pilot(ctx, i, g.metadata), tuner=_tuner(sc, name))
+    pilot = build_pilot(ctx, i, g.metadata)
+    return GliderRun(i, g, ap, pilot, tuner=_tuner(sc, name), sensor=glider_sensor(sc, name))
+
+
+def glider_sensor(sc, name: str) -> StateSensor:
+    """The sensed-state layer of one glider: the vario instrument if [vario] models one, its
+    noise on its own keyed stream ("vario/<name>")."""
+    v = sc.vario
+    if not v.instrument:
+        return StateSensor()
+    spec = VarioSpec(noise_mps=v.noise_mps, tau_s=v.tau_s, bias_mps=v.bias_mps)
+    return StateSensor([VarioInstrument(spec, stream(sc.seed, f"vario/{name}"))])
 
 
 def build_pilot(ctx: FleetContext, i: int, metadata) -> Pilot:

@@ -24,11 +24,12 @@ def test_levels_resolve_to_the_milspec_and_overrides_win():
     assert t1.seed != t2.seed and t1 == glider_turbulence(light, "glider-1")
 
 
-def test_paper_turbulent_is_paper_with_light_turbulence():
+def test_paper_turbulent_is_paper_with_light_turbulence_and_the_documented_vario():
     paper = load_scenario(bundled_scenarios_dir() / "paper.toml").model_dump()
     turb = load_scenario(bundled_scenarios_dir() / "paper_turbulent.toml").model_dump()
     assert turb.pop("atmosphere")["turbulence"] == "light"
-    paper.pop("atmosphere")
+    assert turb.pop("vario")["instrument"] is True
+    paper.pop("atmosphere"), paper.pop("vario")
     for key in ("name", "description"):
         paper.pop(key), turb.pop(key)
     assert paper == turb

@@ -1,0 +1,76 @@
+"""Lift detection against the truth, per strategy, turbulence level and sensing option.
+
+Definitions: skysurf/analysis/lift_detection.py (usable lift: a true updraft >= 0.5 m/s over
+>= 5 s of path with the motor off; detected: fired within 10 s; false alarms per glider-hour
+of motor-off flight; centring time; mean climb). Prints one markdown table.
+
+    python tools/lift_detection.py RUN_OR_CAMPAIGN_DIR...
+"""
+
+from __future__ import annotations
+
+import sys
+from collections import defaultdict
+from pathlib import Path
+
+import numpy as np
+
+from skysurf.analysis.lift_detection import DetectionCounts, detection_counts
+from skysurf.runfolder import RunFolder
+
+
+def run_dirs(paths: list[str]) -> list[Path]:
+    """Run folders: each argument, or the runs/ of a campaign folder."""
+    out = []
+    for p in map(Path, paths):
+        out += sorted((p / "runs").iterdir()) if (p / "runs").is_dir() else [p]
+    return out
+
+
+def _row(key, c: DetectionCounts, runs: int) -> str:
+    strategy, turbulence, vario, sensing = key
+    pct = 100.0 * c.detected / c.encounters if c.encounters else float("nan")
+    fa_h = c.false_alarms / c.glide_h if c.glide_h else float("nan")
+    cs = np.asarray(c.centring_s)
+    n_det = len(cs) + c.uncentred
+    med = f"{np.median(cs):.0f}" if len(cs) else "-"
+    within = f"{100.0 * (cs <= 45.0).sum() / n_det:.0f}" if n_det else "-"
+    climb = f"{np.mean(c.climbs_mps):+.2f}" if c.climbs_mps else "-"
+    return (
+        f"| {strategy} | {turbulence} | {vario} | {sensing} | {runs} | {c.encounters} | "
+        f"{c.detected} ({pct:.1f} %) | {c.false_alarms} | {c.glide_h:.1f} | {fa_h:.2f} | "
+        f"{med} | {within} | {climb} |"
+    )
+
+
+def main(argv: list[str]) -> int:
+    if not argv:
+        print(__doc__.strip())
+        return 2
+    groups: dict[tuple, DetectionCounts] = defaultdict(DetectionCounts)
+    runs: dict[tuple, int] = defaultdict(int)
+    for d in run_dirs(argv):
+        run = RunFolder.open(d)
+        sc = run.scenario
+        vario = f"{sc.vario.noise_mps:g}/{sc.vario.tau_s:g}/{sc.vario.bias_mps:+g}"
+        key = (
+            sc.strategy,
+            sc.atmosphere.turbulence,
+            vario if sc.vario.instrument else "ideal",
+            sc.soaring.sensing,
+        )
+        groups[key] = groups[key] + detection_counts(run)
+        runs[key] += 1
+    print(
+        "| strategy | turbulence | vario (sigma/tau/bias) | sensing | runs | usable encounters "
+        "| detected | false alarms | glide h | false alarms / glider-h | median centring s "
+        "| centred <= 45 s % | mean climb m/s |"
+    )
+    print("|" + "---|" * 13)
+    for key in sorted(groups):
+        print(_row(key, groups[key], runs[key]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))
