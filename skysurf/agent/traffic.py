@@ -11,6 +11,14 @@ assumption 4: "stacked vertically rather than circling 30 m apart"):
   leaves it no room to evade).
 - :func:`must_yield`: of two gliders circling together whose vertical gap shrinks below
   ``R_safe + yield margin``, the one that started circling later leaves (ties: the higher id).
+
+A strategy may also let gliders share a level (``join_level_m``, beyond the paper): a glider
+joins a circler at its height only from at least ``join_level_m`` plus the entry margin away
+in 3-D, and the later of the two leaves as soon as they are closer than ``join_level_m``.
+Centring pulls both towards one core, so they converge; leaving takes a turn out of the
+circle, in which the gap kept closing by about 20 m on ``paper.toml`` (a yield at R_safe +
+the margin, 40 m, passed at 19.5 m): the yield distance leaves that room above R_safe, and
+the entry margin keeps a glider that just joined from leaving at once.
 """
 
 from __future__ import annotations
@@ -50,14 +58,16 @@ def crowded(
 ) -> Track | None:
     """The glider that already circles here within the stacking band, if any. With
     ``join_level_m`` (a strategy's rule beyond the paper), a glider circling at this level
-    leaves room if it is at least that far away in 3-D (the two share the circle, apart)."""
+    leaves room if it is at least that plus the entry margin away in 3-D (the two share the
+    circle, apart, and the joiner is not at once within the yield distance)."""
     band = rules.r_safe_m + rules.entry_margin_m
     for r in traffic:
         if r.glider_id == own_id:
             continue
         reach = rules.same_thermal_m if r.circling else rules.passing_m
         if _near(xyz[:2], r, reach) and abs(r.z_m - xyz[2]) < band:
-            if r.circling and join_level_m is not None and _dist3_m(xyz, r) >= join_level_m:
+            room_m = None if join_level_m is None else join_level_m + rules.entry_margin_m
+            if r.circling and room_m is not None and _dist3_m(xyz, r) >= room_m:
                 continue
             return r
     return None
@@ -84,15 +94,15 @@ def must_yield(
     join_level_m: float | None = None,
 ) -> Track | None:
     """The glider this one (circling since ``since_s``) must give the thermal to, if any.
-    With ``join_level_m``, gliders sharing a level yield only when closer than the band in
-    3-D (R_safe plus the yield margin), not for being at the same height."""
+    With ``join_level_m``, gliders sharing a level yield only when closer than that in 3-D,
+    not for being at the same height."""
     band = rules.r_safe_m + rules.yield_margin_m
     for r in traffic:
         if r.glider_id == own_id or not r.circling:
             continue
         if not (_near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band):
             continue
-        if join_level_m is not None and _dist3_m(xyz, r) >= band:
+        if join_level_m is not None and _dist3_m(xyz, r) >= join_level_m:
             continue
         if (r.circling_since_s, r.glider_id) < (since_s, own_id):
             return r

@@ -111,10 +111,10 @@ class LiftRules:
     - ``stack_at_arrival``: a lift another glider circles in counts as taken only if this
       glider would arrive within the stacking band of it (its height at arrival against the
       circler's climb meanwhile), not when their heights are close now.
-    - ``join_level_m``: a glider may start circling at the level of a glider already circling
-      in the thermal if that one is at least this far away in 3-D (they share the circle on
-      opposite sides), and two gliders at one level yield only when closer than R_safe plus
-      the yield margin in 3-D. None: the paper's vertical stacking (a level is taken).
+    - ``join_level_m``: two gliders may circle one thermal at one level while they are at
+      least this far apart in 3-D (the later one leaves once closer); a glider joins a
+      circler at its level only from this plus the stacking entry margin away.
+      None: the paper's vertical stacking (a level is taken).
     """
 
     holdoff_own_entries_only: bool = False

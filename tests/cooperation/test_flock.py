@@ -107,7 +107,7 @@ def test_the_hold_off_counts_own_entries_only_when_asked():
     assert lm.candidates(0.0, 300.0, 150.0, 1500.0, 120.0, own_entries_only=True) == []
 
 
-def test_sharing_a_level_needs_3d_room_and_yields_only_when_close():
+def test_sharing_a_level_needs_3d_room_and_yields_at_the_join_level():
     from skysurf.agent.traffic import StackingRules, crowded, must_yield
     from skysurf.interfaces.traffic import Track
 
@@ -117,7 +117,11 @@ def test_sharing_a_level_needs_3d_room_and_yields_only_when_close():
     assert crowded(1, across, [circler], rules) is circler  # the paper: the level is taken
     assert crowded(1, across, [circler], rules, join_level_m=60.0) is None
     assert crowded(1, (40.0, 0.0, 505.0), [circler], rules, join_level_m=60.0) is circler
-    # two at one level: the later yields only when closer than R_safe + the margin in 3-D
+    # joining needs the join level plus the entry margin (80 m), not just the join level
+    assert crowded(1, (70.0, 0.0, 505.0), [circler], rules, join_level_m=60.0) is circler
+    # two at one level: the later yields once closer than the join level in 3-D, which
+    # leaves room above R_safe for the turn out (a yield at 40 m passed at 19.5 m)
     assert must_yield(1, across, 10.0, [circler], rules) is circler
     assert must_yield(1, across, 10.0, [circler], rules, join_level_m=60.0) is None
+    assert must_yield(1, (55.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
     assert must_yield(1, (35.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
