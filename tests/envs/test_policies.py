@@ -17,10 +17,15 @@ pytestmark = pytest.mark.flight
 QUICK = REPO / "scenarios" / "quick.toml"
 
 
-def _flock_summary(**kw) -> dict:
+# 6 min of quick.toml, seed 3: the shortest flight found in which a thermal is detected and
+# (flock) shared over the radio, so that the equality below is not vacuous
+SEED, DURATION_S = 3, 360.0
+
+
+def _flock_summary(seed: int = 1, **kw) -> dict:
     env = FlockEnv(scenario=QUICK, **kw)
     policy = PaperPolicy(env)
-    obs, infos = env.reset(seed=1)
+    obs, infos = env.reset(seed=seed)
     policy.reset(infos)
     while env.agents:
         obs, *_ = env.step(policy.act(obs))
@@ -28,19 +33,22 @@ def _flock_summary(**kw) -> dict:
 
 
 def test_paper_policy_in_flock_env_gives_the_summary_of_skysurf_run():
-    got = _flock_summary()
-    want = Mission(load_scenario(QUICK), QUICK).run().summary.to_dict()
+    got = _flock_summary(SEED, duration_s=DURATION_S)
+    sc = scenario_with(load_scenario(QUICK), seed=SEED, duration_h=DURATION_S / 3600.0)
+    want = Mission(sc, QUICK).run().summary.to_dict()
     assert got.pop("wall_s") > 0.0 and want.pop("wall_s") > 0.0
-    assert want["strategy"] == "non-cooperative" and want["seed"] == 1
+    assert want["strategy"] == "non-cooperative" and want["seed"] == SEED
     assert want["targets_detected_unique"] > 0 and want["updrafts_detected"] > 0
     assert got == want
 
 
 def test_paper_policy_replays_the_radio_of_a_sharing_strategy():
-    """The flock strategy shares lift over the radio on quick.toml, seed 1: the policy's own
-    brains receive it through the observation and still fly what `skysurf run` flies."""
-    got = _flock_summary(strategy="flock")
-    sc = scenario_with(load_scenario(QUICK), strategy="flock", seed=1)
+    """The flock strategy shares lift over the radio on quick.toml: the policy's own brains
+    receive it through the observation and still fly what `skysurf run` flies."""
+    got = _flock_summary(SEED, strategy="flock", duration_s=DURATION_S)
+    sc = scenario_with(
+        load_scenario(QUICK), strategy="flock", seed=SEED, duration_h=DURATION_S / 3600.0
+    )
     want = Mission(sc, QUICK).run().summary.to_dict()
     got.pop("wall_s"), want.pop("wall_s")
     assert want["constraints"]["lift_messages_delivered"] > 0
