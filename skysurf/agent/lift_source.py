@@ -8,6 +8,10 @@
 Each candidate passes the strategy's go / no-go rule (`accepts_lift`) and must be free: a
 lift that cannot be circled clear of the zones, or where another glider circles within the
 stacking band, is no candidate (`blocked`). `find` answers with a `LiftFix` (or None).
+
+With ``LiftRules.wait_for_room_s`` a glider that reaches a lift taken within the stacking
+band holds clear of it (`LiftFix.hold_radius_m`) while the band is forecast to clear in
+time (the circler climbing, this glider sinking), and then enters below the circler.
 """
 
 from __future__ import annotations
@@ -16,6 +20,7 @@ from collections.abc import Callable
 from dataclasses import dataclass
 
 from skysurf.agent.rules import Thresholds
+from skysurf.agent.traffic import StackingRules
 from skysurf.cooperation.decision import Criterion
 from skysurf.cooperation.strategies import LiftCandidate, LiftContext, LiftSource, Strategy
 from skysurf.guidance.polar_model import PolarModel
@@ -48,6 +53,7 @@ class LiftFix:
     arrived: bool
     feature_id: int | None
     core_radius_m: float | None = None
+    hold_radius_m: float | None = None  # hold on a circle this far round the lift, clear of it
 
 
 class NoLift:
@@ -70,6 +76,7 @@ class MappedLift:
         polar: PolarModel,
         blocked: Blocked,
         taken: Taken,
+        stacking: StackingRules | None = None,
     ):
         self.strategy = strategy
         self.lift_map = lift_map
@@ -77,7 +84,9 @@ class MappedLift:
         self.polar = polar
         self.blocked = blocked
         self.taken = taken
+        self.stacking = stacking or StackingRules()
         self.taken_by: int | None = None  # who circles at the lift this glider gave up
+        self._hold: tuple[int, float] | None = None  # (feature, since when) while holding
         self.last_choice = None  # the last local decision between several lifts
         self.rules = strategy.lift_rules
         v = polar.best_glide_mps
@@ -95,6 +104,8 @@ class MappedLift:
         candidate of the map."""
         th = self.th
         self.taken_by = None
+        if not going:
+            self._hold = None
         if going and target_id is not None:
             f = self.lift_map.get(target_id)
             if f is None or self.lift_map.weight(f, s.t_s) <= 0.0:
@@ -105,6 +116,10 @@ class MappedLift:
             # close enough to judge the stack as it is
             far = self.rules.stack_at_arrival and d > STACK_JUDGED_M
             taken = None if far else self.taken(f.x_m, f.y_m, s.alt_m, 0.0)
+            if taken is not None and self._waits(s, taken, target_id):
+                hold_m = self.stacking.same_thermal_m + self.stacking.r_safe_m
+                return LiftFix(d, False, target_id, hold_radius_m=hold_m)
+            self._hold = None
             if taken is not None:
                 self.taken_by = taken.glider_id
                 return None
@@ -131,6 +146,26 @@ class MappedLift:
         weigh = len(cands) > 1
         f, d, _w = cands[self._choose(cands, s.t_s)] if weigh else cands[0]
         return LiftFix(d, d <= th.arrive_m, f.id)
+
+    def _waits(self, s: SensedState, taken: Track, target_id: int) -> bool:
+        """Whether to hold for room at a lift ``taken`` circles in within the stacking band:
+        decided once, when the glider first finds it taken (the band must be forecast to
+        clear within ``wait_for_room_s``: the circler's climb now plus this glider's minimum
+        sink), then kept until the band clears or that time is up."""
+        wait_s = self.rules.wait_for_room_s
+        if wait_s is None:
+            return False
+        if self._hold is not None and self._hold[0] == target_id:
+            return s.t_s - self._hold[1] <= wait_s
+        rules = self.stacking
+        gap_m = rules.r_safe_m + rules.entry_margin_m - (taken.z_m - s.alt_m)
+        opening_mps = max(taken.climb_mps, 0.0) + self.polar.sink_mps_at(
+            self.polar.min_sink_speed_mps
+        )
+        if gap_m / opening_mps > wait_s:
+            return False
+        self._hold = (target_id, s.t_s)
+        return True
 
     def _candidate(self, cand, t_s: float) -> LiftCandidate:
         """A map query's answer (feature, distance, weight) as the go / no-go rule's."""
@@ -210,10 +245,11 @@ def lift_source_for(
     polar: PolarModel,
     blocked: Blocked,
     taken: Taken,
+    stacking: StackingRules | None = None,
 ) -> NoLift | MappedLift | TruthLift:
     """The lift source the strategy names."""
     if strategy.lift_source is LiftSource.TRUTH:
         return TruthLift(strategy, lift_map, thresholds, polar, blocked)
     if strategy.lift_source is LiftSource.NONE:
         return NoLift()
-    return MappedLift(strategy, lift_map, thresholds, polar, blocked, taken)
+    return MappedLift(strategy, lift_map, thresholds, polar, blocked, taken, stacking)

@@ -141,6 +141,7 @@ class Pilot:
             polar,
             self._lift_blocked,
             self._taken,
+            cfg.stacking,
         )
         self.traffic: list[Track] = []  # the others' broadcast states, last tick
         # whether this pilot's commands fly the glider: False while something outside flies
@@ -151,6 +152,7 @@ class Pilot:
         self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
         self._core_radius_m = cfg.thermal_radius_guess_m
+        self._hold_radius_m: float | None = None  # holding for room at a taken lift
         self._status_s = -math.inf  # the last LIFT_STATUS report of the thermal climbed in
         self._inside = region.buffer(-cfg.roi_margin_m) if cfg.roi_margin_m else region
         self._well_inside = region.buffer(-cfg.roi_safe_margin_m)
@@ -305,6 +307,10 @@ class Pilot:
         if st is SoarState.GO_TO_MAPPED_LIFT and self._target_feature is not None:
             f = self.lift_map.get(self._target_feature)
             target = (f.x_m, f.y_m) if f is not None else self._centroid
+            if self._hold_radius_m is not None and not hop:  # room to stack soon: hold
+                heading = self._orbit_heading(pos, target, self._hold_radius_m)
+                v = max(self.cfg.airspeed_min_mps, self.polar.min_sink_speed_mps)
+                return _heading_command(FlightMode.GLIDE, v, heading)
         else:
             self.route.advance(pos)
             target = self.route.target or self._centroid
@@ -498,6 +504,7 @@ class Pilot:
         """The lift source's lift to head for: (distance, arrived), or (None, False)."""
         going = self.state is SoarState.GO_TO_MAPPED_LIFT
         fix = self.lift_source.find(s, going, self._target_feature)
+        self._hold_radius_m = fix.hold_radius_m if fix is not None and going else None
         if fix is None:
             return None, False
         self._target_feature = fix.feature_id

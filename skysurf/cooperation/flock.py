@@ -57,6 +57,7 @@ FLOCK_LIFT_RULES = LiftRules(
     remaining_life=True,
     stack_at_arrival=True,
     join_level_m=60.0,  # twice R_safe: share a level across the circle
+    wait_for_room_s=90.0,  # hold clear of a taken lift while its stacking band clears
 )
 
 

@@ -115,6 +115,10 @@ class LiftRules:
       least this far apart in 3-D (the later one leaves once closer); a glider joins a
       circler at its level only from this plus the stacking entry margin away.
       None: the paper's vertical stacking (a level is taken).
+    - ``wait_for_room_s``: a glider that reaches a lift another glider circles in within
+      the stacking band does not give it up if the band clears soon (the circler climbing,
+      this glider sinking): it holds clear of the thermal for up to this long and then enters
+      below. None: the paper's rule (a taken lift is given up).
     """
 
     holdoff_own_entries_only: bool = False
@@ -122,6 +126,7 @@ class LiftRules:
     remaining_life: bool = False
     stack_at_arrival: bool = False
     join_level_m: float | None = None
+    wait_for_room_s: float | None = None
 
 
 PAPER_LIFT_RULES = LiftRules()
@@ -320,9 +325,10 @@ def _check_types(s: Any, name: str) -> None:
     life = s.lift_rules.status_life_s
     if life is not None and not (isinstance(life, int | float) and 0.0 < life < math.inf):
         raise ValueError(f"{name}: lift_rules.status_life_s must be positive, got {life!r}")
-    level = s.lift_rules.join_level_m
-    if level is not None and not (isinstance(level, int | float) and 0.0 < level < math.inf):
-        raise ValueError(f"{name}: lift_rules.join_level_m must be positive, got {level!r}")
+    for key in ("join_level_m", "wait_for_room_s"):
+        v = getattr(s.lift_rules, key)
+        if v is not None and not (isinstance(v, int | float) and 0.0 < v < math.inf):
+            raise ValueError(f"{name}: lift_rules.{key} must be positive, got {v!r}")
     for hook in ("accepts_lift", "search_airspeed_mps", "plan_route"):
         if not callable(getattr(s, hook)):
             raise TypeError(f"{name}: {hook} must be a method")

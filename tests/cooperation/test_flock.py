@@ -125,3 +125,46 @@ def test_sharing_a_level_needs_3d_room_and_yields_at_the_join_level():
     assert must_yield(1, across, 10.0, [circler], rules, join_level_m=60.0) is None
     assert must_yield(1, (55.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
     assert must_yield(1, (35.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
+
+
+def _going_to_a_taken_lift(circler_dz_m: float, circler_climb_mps: float, wait_s=90.0):
+    """A MappedLift on its way to a lift 200 m off, circled by glider 2 ``dz`` above."""
+    from dataclasses import replace
+
+    from skysurf.agent.lift_source import MappedLift
+    from skysurf.agent.traffic import StackingRules
+    from skysurf.interfaces.state import SensedState
+    from skysurf.interfaces.traffic import Track
+
+    flock = STRATEGIES["flock"]
+    strategy = replace(flock, lift_rules=replace(flock.lift_rules, wait_for_room_s=wait_s))
+    lm = LiftMap(c_max_s=600.0)
+    fid = lm.add(200.0, 0.0, 1.5, 75.0, 0.0, source="2")
+    circler = Track(200.0, 0.0, 400.0 + circler_dz_m, 0.0, 9.0, circler_climb_mps, 0.5, 2)
+    circler = circler._replace(circling=True, circling_since_s=0.0)
+    rules = StackingRules()
+
+    def taken(x, y, alt, lead):
+        near = math.hypot(x - circler.x_m, y - circler.y_m) < rules.same_thermal_m
+        return circler if near and abs(circler.z_m - alt) < 50.0 else None
+
+    src = MappedLift(strategy, lm, TH, POLAR, lambda *a: False, taken, rules)
+    return src, fid, lambda t: SensedState(t, 0.0, 0.0, 400.0, 9.0, *([0.0] * 15), 1.0)
+
+
+def test_a_glider_holds_clear_of_a_taken_lift_while_the_band_clears_in_time():
+    src, fid, at = _going_to_a_taken_lift(circler_dz_m=10.0, circler_climb_mps=1.5)
+    fix = src.find(at(10.0), True, fid)  # 40 m to clear at 2 m/s: 20 s, within 90 s
+    assert fix is not None and fix.hold_radius_m == 180.0 and not fix.arrived
+    assert src.find(at(90.0), True, fid).hold_radius_m == 180.0  # held since 10 s
+    assert src.find(at(101.0), True, fid) is None  # 91 s: the time is up, the lift taken
+    assert src.taken_by == 2
+
+
+def test_a_glider_gives_up_a_taken_lift_whose_band_will_not_clear_in_time():
+    # the circler 20 m below and sinking: 70 m to open at this glider's 0.5 m/s sink
+    src, fid, at = _going_to_a_taken_lift(circler_dz_m=-20.0, circler_climb_mps=-0.5)
+    assert src.find(at(10.0), True, fid) is None and src.taken_by == 2
+    # the paper's rule (no wait) gives up a lift that would clear soon too
+    src, fid, at = _going_to_a_taken_lift(10.0, 1.5, wait_s=None)
+    assert src.find(at(10.0), True, fid) is None
