@@ -77,7 +77,10 @@ class FlockStrategy(PaperStrategy):
     lift_source: LiftSource = LiftSource.SHARED_MAPS
     coverage: Coverage = Coverage.FORMATION
     lift_rules: LiftRules = FLOCK_LIFT_RULES
-    search_speed: SearchSpeed = SearchSpeed.SLOWEST_SAFE
+    # best glide: lift, not height, is what runs out (paper.toml, 6 gliders, seeds 1-3 at
+    # cd4ef21: 2.96 lift onsets per glider-hour against 1.59 at the slowest safe speed on
+    # seed 1, 3.71 h airborne and 1014 m gained against 3.49 h and 390 m; docs/results.md)
+    search_speed: SearchSpeed = SearchSpeed.BEST_GLIDE
     min_climb_s: float = 60.0  # a thermal is worth the trip if it lives this long after arrival
     catch_up_m: float = 150.0  # farther behind the formation than this, fly faster to rejoin
     catch_up_macready_mps: float = 1.5  # ... at the speed to fly for this MacCready
@@ -101,7 +104,7 @@ class FlockStrategy(PaperStrategy):
         if ctx.state is not SoarState.GO_TO_MAPPED_LIFT and ctx.formation_lag_m > self.catch_up_m:
             return polar.speed_to_fly_mps(self.catch_up_macready_mps, netto_mps=sink)
         if ctx.state is SoarState.GO_TO_MAPPED_LIFT or self.search_speed is SearchSpeed.BEST_GLIDE:
-            return polar.speed_to_fly_mps(0.0, netto_mps=sink)
+            return max(ctx.airspeed_min_mps, polar.speed_to_fly_mps(0.0, netto_mps=sink))
         if self.search_speed is SearchSpeed.MACCREADY:
             return PaperStrategy.search_airspeed_mps(self, polar, ctx)
         slow = max(ctx.airspeed_min_mps, polar.min_sink_speed_mps)
@@ -143,5 +146,5 @@ register_strategy(
     FlockStrategy("flock-maccready", "#fb9a99", campaign=False, search_speed=SearchSpeed.MACCREADY)
 )
 register_strategy(
-    FlockStrategy("flock-bestglide", "#b2182b", campaign=False, search_speed=SearchSpeed.BEST_GLIDE)
+    FlockStrategy("flock-slowest", "#b2182b", campaign=False, search_speed=SearchSpeed.SLOWEST_SAFE)
 )

@@ -26,9 +26,10 @@ TH = Thresholds()
 
 
 def test_every_flock_variant_is_registered_and_conforms():
-    for name in ("flock", "flock-maccready", "flock-bestglide"):
+    for name in ("flock", "flock-maccready", "flock-slowest"):
         check_strategy(STRATEGIES[name])
-    assert STRATEGIES["flock"].campaign and not STRATEGIES["flock-bestglide"].campaign
+    assert STRATEGIES["flock"].campaign and not STRATEGIES["flock-slowest"].campaign
+    assert STRATEGIES["flock"].search_speed is SearchSpeed.BEST_GLIDE
 
 
 @pytest.mark.parametrize("n", [1, 2, 4, 6])
@@ -62,20 +63,21 @@ def test_go_no_go_weighs_remaining_life_against_the_trip():
 
 def test_search_speeds_are_the_measured_alternatives():
     ctx = SpeedContext(SoarState.FOLLOW_COVERAGE, 600.0, 0.0, 0.5, TH, airspeed_min_mps=7.5)
-    slow = FlockStrategy("f1", "#000000").search_airspeed_mps(POLAR, ctx)
-    best = FlockStrategy("f2", "#000000", search_speed=SearchSpeed.BEST_GLIDE)
+    slowest = SearchSpeed.SLOWEST_SAFE
+    slow = FlockStrategy("f1", "#000000", search_speed=slowest).search_airspeed_mps(POLAR, ctx)
+    best = FlockStrategy("f2", "#000000")
     mc = FlockStrategy("f3", "#000000", search_speed=SearchSpeed.MACCREADY)
     assert slow == pytest.approx(max(7.5, POLAR.min_sink_speed_mps))
     assert best.search_airspeed_mps(POLAR, ctx) == pytest.approx(POLAR.best_glide_mps)
     assert mc.search_airspeed_mps(POLAR, ctx) == pytest.approx(POLAR.speed_to_fly_mps(0.5))
     # never below the airframe's airspeed_min_mps
     ctx_fast_min = SpeedContext(SoarState.FOLLOW_COVERAGE, 600.0, 0.0, 0.5, TH, 9.0)
-    assert FlockStrategy("f4", "#000000").search_airspeed_mps(POLAR, ctx_fast_min) == 9.0
+    f4 = FlockStrategy("f4", "#000000", search_speed=slowest)
+    assert f4.search_airspeed_mps(POLAR, ctx_fast_min) == 9.0
     # on the way to a lift: best glide whatever the search speed
     going = SpeedContext(SoarState.GO_TO_MAPPED_LIFT, 600.0, 0.0, 0.5, TH, 7.5)
-    assert FlockStrategy("f5", "#000000").search_airspeed_mps(POLAR, going) == pytest.approx(
-        POLAR.best_glide_mps
-    )
+    f5 = FlockStrategy("f5", "#000000", search_speed=slowest)
+    assert f5.search_airspeed_mps(POLAR, going) == pytest.approx(POLAR.best_glide_mps)
 
 
 def test_status_reports_keep_a_lift_alive_or_drop_it():

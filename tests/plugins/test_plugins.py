@@ -111,4 +111,4 @@ def test_an_unknown_strategy_is_one_line_listing_the_registered_names(site, tmp_
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1, r.stderr
     assert "unknown strategy 'nope'; registered: proposed-rho1, proposed-rho0," in lines[0]
-    assert lines[0].endswith("oracle, flock, flock-maccready, flock-bestglide, best-glide")
+    assert lines[0].endswith("oracle, flock, flock-maccready, flock-slowest, best-glide")
