@@ -75,7 +75,14 @@ class MissionMemory:
             self._lift_out.append(feature_id)
 
     def first_turn_done(
-        self, x_m: float, y_m: float, w_c_mps: float | None, radius_m: float, t_s: float, kept: bool
+        self,
+        x_m: float,
+        y_m: float,
+        w_c_mps: float | None,
+        radius_m: float,
+        t_s: float,
+        kept: bool,
+        centre_sigma_m: float | None = None,
     ) -> int | None:
         """An evaluation orbit ended: map the lift met at its core estimate with the climb
         measured (0 if too short to tell). Lift kept (exploited or chased) is marked entered
@@ -84,7 +91,8 @@ class MissionMemory:
         if not self.strategy.keeps_maps:
             return None
         lift_map = self.lift_map
-        fid = lift_map.add(x_m, y_m, w_c_mps if w_c_mps is not None else 0.0, radius_m, t_s)
+        w_c = w_c_mps if w_c_mps is not None else 0.0
+        fid = lift_map.add(x_m, y_m, w_c, radius_m, t_s, centre_sigma_m=centre_sigma_m)
         self.record_lift(x_m, y_m, t_s)
         if fid is not None and kept:
             self.share_lift(fid)  # share where lift was met and kept
@@ -101,6 +109,7 @@ class MissionMemory:
         climb_mps: float,
         radius_m: float,
         t_s: float,
+        centre_sigma_m: float | None = None,
     ) -> int | None:
         """A climb ended: its measured strength updates the lift's feature (mapped afresh
         here if it faded meanwhile) and is shared. Returns the feature id (None without
@@ -114,7 +123,7 @@ class MissionMemory:
         else:
             # a climb longer than c_max outlives its map entry (Eq. decay ages features
             # from their first sighting): the thermal is still here, so map it afresh
-            fid = lift_map.add(x_m, y_m, climb_mps, radius_m, t_s)
+            fid = lift_map.add(x_m, y_m, climb_mps, radius_m, t_s, centre_sigma_m=centre_sigma_m)
             if fid is not None:
                 lift_map.mark_entered(fid, t_s)
         if fid is not None:

@@ -562,19 +562,22 @@ class Pilot:
         if self.state is SoarState.FIRST_TURN and self._orbit is not None:
             w_c = self._orbit_w_c(s)
             x, y = self._core_estimate(s)
+            sigma = None
             if self.thermal_ekf is not None and self.thermal_ekf.active:
                 self._core_radius_m = self.thermal_ekf.core_radius_m()
-            fid = memory.first_turn_done(x, y, w_c, self._core_radius_m, s.t_s, kept)
+                sigma = self.thermal_ekf.estimate().centre_sigma_m
+            fid = memory.first_turn_done(x, y, w_c, self._core_radius_m, s.t_s, kept, sigma)
             if fid is not None and kept:
                 self._target_feature = fid
         if self.state is SoarState.EXPLOIT:
             climb, full = self._climb_avg()
-            x, y = s.x_m, s.y_m
+            x, y, sigma = s.x_m, s.y_m, None
             if self.thermal_ekf is not None and self.thermal_ekf.active:
                 est = self.thermal_ekf.estimate()
-                x, y, self._core_radius_m = est.x_m, est.y_m, self.thermal_ekf.core_radius_m()
+                x, y, sigma = est.x_m, est.y_m, est.centre_sigma_m
+                self._core_radius_m = self.thermal_ekf.core_radius_m()
             self._target_feature = memory.climb_done(
-                self._target_feature, x, y, climb, self._core_radius_m, s.t_s
+                self._target_feature, x, y, climb, self._core_radius_m, s.t_s, sigma
             )
             # what the others hear: gone if it died or weakened below w_c_min, else going
             gone = full and climb < self.cfg.thresholds.w_c_min_mps

@@ -110,6 +110,7 @@ def lift_messages(obs) -> list[tuple[object, float, int]]:
             int(d["n_obs"]),
             unfinite(d["last_status_s"]) if d["has_last_status"] else None,
             unfinite(d["entered_here_s"]) if d["has_entered_here"] else None,
+            d["centre_sigma_m"] if d["has_centre_sigma"] else None,
         )
         out.append((LiftMessage(feature), t_s, int(sender)))
     return out

@@ -53,6 +53,8 @@ LIFT_FIELDS = (  # a lift feature (kind 1); a status report (kind 2) fills the f
     "last_status_s",
     "has_entered_here",  # 1: entered_here_s holds a time (else None)
     "entered_here_s",
+    "has_centre_sigma",  # 1: centre_sigma_m holds an estimator's deviation (else None)
+    "centre_sigma_m",
 )
 LIFT_FEATURE, LIFT_STATUS = 1.0, 2.0
 MISSION_TARGET, MISSION_FOOTPRINT = 1.0, 2.0
@@ -128,6 +130,7 @@ def _lift_row(sender: int, m) -> list[float]:
         f.n_obs,
         *_optional(f.last_status_s),
         *_optional(f.entered_here_s),
+        *_optional(f.centre_sigma_m),
     ]
 
 

@@ -76,6 +76,8 @@ class LiftFeature:
     n_obs: int = 1
     last_status_s: float | None = None  # the last "still going" report (LIFT_STATUS)
     entered_here_s: float | None = None  # when THIS glider last entered it (None: never)
+    # the centre's standard deviation from a thermal estimator (ekf sensing; None: unknown)
+    centre_sigma_m: float | None = None
 
     def distance_m(self, x_m: float, y_m: float) -> float:
         """Ground distance from (x_m, y_m) to the feature's centre."""
@@ -189,6 +191,7 @@ class LiftMap:
         last_entered_s: float | None = None,
         exploited: bool = False,
         n_obs: int = 1,
+        centre_sigma_m: float | None = None,
     ) -> int | None:
         """Insert a lift report made at ``t_s`` (or merge it into a live feature nearby).
 
@@ -197,6 +200,8 @@ class LiftMap:
         radius become the ``n_obs``-weighted means, the strength is the newer report's (by
         ``last_entered_s``), ``first_seen_s`` is the older one, ``last_entered_s`` the newer one,
         ``exploited`` is sticky and ``source`` becomes ``"self"`` once this glider reported it.
+        When both carry a centre standard deviation (``centre_sigma_m``, an estimator's), the
+        position is their inverse-variance mean instead, with the fused deviation.
         Returns the id of the stored feature (new or merged into), or None (nothing stored) for
         a report already fully decayed at ``t_s`` (e.g. a stale relayed one).
         """
@@ -228,16 +233,29 @@ class LiftMap:
                 source=str(source),
                 exploited=bool(exploited),
                 n_obs=int(n_obs),
+                centre_sigma_m=centre_sigma_m,
             )
             self._next_id += 1
         else:
             n_old, n_new = target.n_obs, int(n_obs)
             n_sum = n_old + n_new
             newer = entered >= target.last_entered_s
+            w_old, w_new, sigma = float(n_old), float(n_new), None
+            s_old = target.centre_sigma_m
+            if (
+                s_old is not None
+                and centre_sigma_m is not None
+                and s_old > 0
+                and centre_sigma_m > 0
+            ):
+                w_old, w_new = 1.0 / s_old**2, 1.0 / centre_sigma_m**2
+                sigma = math.sqrt(1.0 / (w_old + w_new))
+            w_sum = w_old + w_new
             feature = dataclasses.replace(
                 target,
-                x_m=(n_old * target.x_m + n_new * x_m) / n_sum,
-                y_m=(n_old * target.y_m + n_new * y_m) / n_sum,
+                x_m=(w_old * target.x_m + w_new * x_m) / w_sum,
+                y_m=(w_old * target.y_m + w_new * y_m) / w_sum,
+                centre_sigma_m=sigma,
                 radius_m=(n_old * target.radius_m + n_new * radius_m) / n_sum,
                 strength_mps=strength_mps if newer else target.strength_mps,
                 first_seen_s=min(target.first_seen_s, first),
@@ -268,6 +286,7 @@ class LiftMap:
             last_entered_s=feature.last_entered_s,
             exploited=feature.exploited,
             n_obs=feature.n_obs,
+            centre_sigma_m=feature.centre_sigma_m,
         )
 
     def _merge_target(self, x_m: float, y_m: float, t_s: float) -> LiftFeature | None:

@@ -46,7 +46,7 @@ def test_what_the_brain_was_handed_comes_back_exactly():
         Track(1.0, 2.0, 3.0, 0.5, 14.0, 0.2, 0.01, 2, 12.0, True, 7.0),
         Track(5.0, 6.0, 7.0, 1.5, 15.0, -0.2, 0.0, 3, 12.0, False, math.inf),
     ]
-    feature = LiftFeature(4, 100.5, 200.25, 1.7, 80.0, 3.0, -math.inf, "2", True, 3, 9.5, None)
+    feature = LiftFeature(4, 100.5, 200.25, 1.7, 80.0, 3.0, -math.inf, "2", True, 3, 9.5, None, 4.5)
     status = LiftStatusMessage(101.0, 199.0, 0.4, False, 11.0)
     lift = [(LiftMessage(feature), 12.0, 3), (status, 12.0, 2)]
     mission = [

@@ -470,3 +470,17 @@ def test_roulette_rejects_bad_inputs() -> None:
     with pytest.raises(ValueError, match="mask"):
         roulette_select(prio, centres, mask[:2], 1, rng)
     assert roulette_select(np.zeros(BIG.shape), centres, None, 3, rng) == []
+
+
+def test_estimates_with_a_centre_deviation_merge_by_inverse_variance():
+    """Two EKF reports (sigma 3 m and 6 m) merge 4:1 towards the surer one, and the fused
+    deviation is below both; a report without one keeps the paper's n_obs-weighted mean."""
+    m = LiftMap(c_max_s=600.0)
+    fid = m.add(0.0, 0.0, 2.0, 80.0, 10.0, centre_sigma_m=3.0)
+    assert m.get(fid).centre_sigma_m == 3.0
+    m.add(50.0, 0.0, 2.0, 80.0, 20.0, centre_sigma_m=6.0)
+    f = m.get(fid)
+    assert f.x_m == pytest.approx(10.0) and f.centre_sigma_m == pytest.approx(math.sqrt(7.2))
+    m.add(100.0, 0.0, 2.0, 80.0, 30.0)
+    f = m.get(fid)
+    assert f.x_m == pytest.approx((2 * 10.0 + 100.0) / 3) and f.centre_sigma_m is None
