@@ -5,6 +5,10 @@ Definitions: skysurf/analysis/lift_detection.py (usable lift: a true updraft >= 
 of motor-off flight; centring time; mean climb). Prints one markdown table.
 
     python tools/lift_detection.py RUN_OR_CAMPAIGN_DIR...
+    python tools/lift_detection.py --core X,Y RUN_DIR...   (runs round one fixed thermal)
+
+With --core, each run's first detected encounter is also timed to the moment the glider's
+one-circle mean position comes within 20 m of the thermal's core at (X, Y).
 """
 
 from __future__ import annotations
@@ -15,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from skysurf.analysis.lift_detection import DetectionCounts, detection_counts
+from skysurf.analysis.lift_detection import DetectionCounts, core_centring_s, detection_counts
 from skysurf.runfolder import RunFolder
 
 
@@ -43,10 +47,25 @@ def _row(key, c: DetectionCounts, runs: int) -> str:
     )
 
 
+def _core_table(core: tuple[float, float], dirs: list[Path]) -> None:
+    print("| run | sensing | centred on the core (s after firing) | climb m/s |")
+    print("|---|---|---|---|")
+    for d in dirs:
+        run = RunFolder.open(d)
+        for centring, rate in core_centring_s(run, core):
+            c = "never" if centring is None else f"{centring:.0f}"
+            r = "-" if rate is None else f"{rate:+.2f}"
+            print(f"| {d.name} | {run.scenario.soaring.sensing} | {c} | {r} |")
+
+
 def main(argv: list[str]) -> int:
     if not argv:
         print(__doc__.strip())
         return 2
+    if argv[0] == "--core":
+        x, y = (float(v) for v in argv[1].split(","))
+        _core_table((x, y), run_dirs(argv[2:]))
+        return 0
     groups: dict[tuple, DetectionCounts] = defaultdict(DetectionCounts)
     runs: dict[tuple, int] = defaultdict(int)
     for d in run_dirs(argv):

@@ -154,3 +154,34 @@ def detection_counts(run: RunFolder) -> DetectionCounts:
                 c.climbs_mps.append(rate)
         total = total + c
     return total
+
+
+def core_centring_s(run: RunFolder, core_xy: tuple[float, float], within_m: float = 20.0):
+    """For a run round one fixed thermal core: per glider, the first detected encounter's time
+    from firing until the glider's one-circle (15 s) mean position is within ``within_m`` of
+    the core (None: never, or no detected encounter), and that climb's mean rate."""
+    tel, ev, dt = run.telemetry, run.events, run.telemetry_period_s
+    out = []
+    for gid, g in tel.groupby("glider_id", sort=True):
+        g = g.sort_values("t_s")
+        fired = firings(ev, int(gid))
+        hit = None
+        for start, _ in encounters(g, dt):
+            near = fired[(fired >= start - LOOKBACK_S) & (fired <= start + DETECT_WITHIN_S)]
+            if len(near):
+                hit = float(near[0])
+                break
+        if hit is None:
+            out.append((None, None))
+            continue
+        after = g[g.t_s >= hit]
+        soaring = after.state.isin(SOARING).to_numpy()
+        end = int(np.argmin(soaring)) if not soaring.all() else len(after)
+        climb = after.iloc[:end]
+        window = max(1, round(CIRCLE_S / dt))
+        mx = climb.x_m.rolling(window, min_periods=window).mean().to_numpy()
+        my = climb.y_m.rolling(window, min_periods=window).mean().to_numpy()
+        ok = np.flatnonzero(np.hypot(mx - core_xy[0], my - core_xy[1]) <= within_m)
+        _, rate = _climb(g, hit, dt)
+        out.append((float(climb.t_s.iloc[ok[0]] - hit) if len(ok) else None, rate))
+    return out
