@@ -133,19 +133,41 @@ def _count_fdms() -> None:
     jsbsim.FGFDMExec = counted
 
 
+_cpu_by_test: dict[str, float] = {}  # --cpu-top: CPU seconds of setup + call, by test
+
+
+def pytest_addoption(parser):
+    parser.addoption(
+        "--cpu-top",
+        type=int,
+        default=0,
+        metavar="N",
+        help="list the N tests that used the most CPU (setup and call, subprocesses and"
+        " campaign workers included): the CI budget, whatever the machine's load",
+    )
+
+
 def pytest_configure(config):
     _count_fdms()
 
 
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_setup(item):
-    item.stash[_START] = (_FDMS[0], _cpu_s())
-    return (yield)
+    fdms0, t0 = _FDMS[0], _cpu_s()
+    try:
+        return (yield)
+    finally:
+        item.user_properties.append(("cpu_setup_s", _cpu_s() - t0))
+        item.stash[_START] = (fdms0, t0)  # what the fixtures build and use counts too
 
 
 @pytest.hookimpl(wrapper=True)
 def pytest_runtest_call(item):
-    result = yield
+    t_call = _cpu_s()
+    try:
+        result = yield
+    finally:
+        item.user_properties.append(("cpu_call_s", _cpu_s() - t_call))
     if item.stash.get(_TIER, "unit") != "unit":
         return result
     fdms0, t0 = item.stash[_START]
@@ -162,7 +184,20 @@ def pytest_runtest_call(item):
     return result
 
 
-def pytest_terminal_summary(terminalreporter):
+def pytest_runtest_logreport(report):
+    """Collect the CPU of each test (reports reach the controller under xdist too)."""
+    if report.when == "call":
+        props = dict(report.user_properties)
+        _cpu_by_test[report.nodeid] = props.get("cpu_setup_s", 0.0) + props.get("cpu_call_s", 0.0)
+
+
+def pytest_terminal_summary(terminalreporter, config):
+    top = config.getoption("--cpu-top")
+    if top and _cpu_by_test:
+        total = sum(_cpu_by_test.values())
+        terminalreporter.section(f"the {top} tests that used the most CPU (of {total:.0f} s)")
+        for node, cpu_s in sorted(_cpu_by_test.items(), key=lambda kv: -kv[1])[:top]:
+            terminalreporter.write_line(f"{cpu_s:7.1f} s  {node}")
     if _slow_units:
         terminalreporter.section(f"unit tests using more than {_SLOW_UNIT_S:g} s of CPU")
         for cpu_s, node in sorted(_slow_units, reverse=True):
