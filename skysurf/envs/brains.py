@@ -62,8 +62,11 @@ def _valid(rows):
 
 def sensed(obs) -> SensedState:
     own = obs["own"]
-    if (np.abs(own) == BIG).any():
-        s = SensedState(*(unfinite(float(v)) for v in own))
+    big = np.abs(own) == BIG
+    if big.any():  # vectorised `unfinite`
+        own = own.copy()
+        own[big] = np.copysign(math.inf, own[big])
+        s = SensedState._make(own.tolist())
         # no vario instrument (NaN, stored as BIG like any non-finite value): NaN again
         return s._replace(vario_mps=math.nan) if math.isinf(s.vario_mps) else s
     return SensedState._make(own.tolist())

@@ -180,8 +180,9 @@ class Observer:
         if self._lists is None or inbox.decided or inbox.lift or inbox.mission:
             self._lists = self._encode_lists(pilot, sensed.t_s, inbox)
         own = np.array(sensed, dtype=np.float64)
-        if not np.isfinite(own).all():
-            own = np.array([finite(float(v)) for v in sensed])
+        bad = ~np.isfinite(own)  # vectorised `finite` (the vario is NaN when not fitted)
+        if bad.any():
+            own[bad] = np.copysign(BIG, own[bad])
         energy = pilot.energy
         return {
             "own": own,
