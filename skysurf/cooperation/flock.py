@@ -12,12 +12,15 @@ width, about a kilometre, of every glider. On top of the paper's rules it:
 - decides go / no-go for a shared thermal from its expected remaining life against the time
   to get there, and weighs that margin in the paper's local decision (Sec. 4.2);
 - lets several gliders share one thermal stacked in height: a lift is taken only if this
-  glider would arrive within the stacking band of the glider circling there;
+  glider would arrive within the stacking band of the glider circling there, and one that
+  arrives within it holds clear of the thermal while the band clears (the circler climbs,
+  this glider sinks) and then enters below; two may also share a level, apart;
 - rejoins its lane after a climb (the route goes on from where it left it), and keeps the
   formation together: a glider more than ``catch_up_m`` behind the median progress of the
   gliders it hears (each broadcasts how far along the sweep it is) flies at the MacCready
   speed of ``catch_up_macready_mps`` until it is back;
-- searches at a speed chosen by measurement (`SearchSpeed`; docs/results.md).
+- searches at best glide, the speed chosen by measurement (`SearchSpeed`; docs/results.md):
+  lift, not height, is what runs out.
 
 What stays common with every strategy (Z_min, Z, Z_max, B_d, w_c_min, R_safe, the airframe's
 airspeed_min_mps and the end at the reserve) is not touched here.
