@@ -97,12 +97,26 @@ def tier_of(item: pytest.Item) -> str:
     return "unit"
 
 
+def _shares_a_module_fixture(item) -> bool:
+    """Whether the test uses a module-scoped fixture of its own module (a flight or a
+    report that its neighbours reuse)."""
+    info = getattr(item, "_fixtureinfo", None)
+    defs = info.name2fixturedefs.values() if info is not None else ()
+    return any(d[-1].scope == "module" for d in defs if d)
+
+
 def pytest_collection_modifyitems(config, items):
+    # under xdist (--dist loadgroup), the tests of a module that share a module-scoped
+    # fixture run on one worker, so that the fixture (a mission, a campaign, a rendered
+    # report) is built once, not once per worker
+    grouped = config.pluginmanager.hasplugin("xdist")
     for item in items:
         tier = tier_of(item)
         item.stash[_TIER] = tier
         if not item.get_closest_marker(tier):
             item.add_marker(tier)
+        if grouped and _shares_a_module_fixture(item):
+            item.add_marker(pytest.mark.xdist_group(item.nodeid.split("::", 1)[0]))
 
 
 # ---- the check that a unit test flies nothing -----------------------------------------------
