@@ -3,8 +3,13 @@
 What the oracle bounds is lift use, so the test compares what lift use buys: thermal-climb
 minutes (more is better) and motor minutes (less is better) per glider, mean over seeds, for
 every strategy against the oracle flying the same gliders in the same worlds
-(scenarios/quick.toml: 2 km x 2 km at the paper's densities, 15 min, 2 gliders, 3 seeds:
-21 runs). Targets are not bounded by it: circling covers less ground.
+(scenarios/quick.toml: 2 km x 2 km at the paper's densities, 15 min, 2 gliders, seeds 1
+and 3: 14 runs). Targets are not bounded by it: circling covers less ground.
+
+Seed 2 is left out: in its 15 min nobody climbs, the oracle included (0 min each, and the
+oracle's motor equals the others'), so it tests nothing about lift use and cost a third of
+the test (measured at the commit that dropped it: the oracle climbed 5.3 and 7.6 min on
+seeds 1 and 3, every other strategy at most 1.0).
 """
 
 from __future__ import annotations
@@ -29,7 +34,7 @@ QUICK = Path(__file__).resolve().parents[2] / "scenarios" / "quick.toml"
 def per_strategy(tmp_path_factory):
     out = tmp_path_factory.mktemp("oracle") / "c"
     spec = CampaignSpec(
-        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds(3), 0.25, out
+        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds("1,3"), 0.25, out
     )
     result = run_campaign(spec, executor="process", workers=2, progress=False)
     assert result.ok
