@@ -7,6 +7,12 @@ of motor-off flight; centring time; mean climb). Prints one markdown table.
     python tools/lift_detection.py RUN_OR_CAMPAIGN_DIR...
     python tools/lift_detection.py --core X,Y RUN_DIR...   (runs round one fixed thermal)
 
+    python tools/lift_detection.py --air RUN_DIR...        (what the detectors are up against)
+
+With --air, per run: away from thermals (a true thermal updraft below 0.05 m/s, gliding on the
+route) the standard deviation and mean of netto minus the thermal truth, how often netto stays
+at 0.5 m/s or more for 5 s or longer there (per glider-hour), and the share of motor-off time
+spent circling, with the share of that in at least 0.5 m/s of thermal lift.
 With --core, each run's first detected encounter is also timed to the moment the glider's
 one-circle mean position comes within 20 m of the thermal's core at (X, Y).
 """
@@ -58,10 +64,58 @@ def _core_table(core: tuple[float, float], dirs: list[Path]) -> None:
             print(f"| {d.name} | {run.scenario.soaring.sensing} | {c} | {r} |")
 
 
+ROUTE = ("follow_coverage", "explore", "go_to_mapped_lift")
+CIRCLING = ("first_turn", "exploit", "chase_lift")
+
+
+def _runs_of(above: np.ndarray, t: np.ndarray, dt_s: float, min_s: float) -> int:
+    """Runs of consecutive samples (no gap) that are True for at least ``min_s``."""
+    n, k, count = len(above), 0, 0
+    while k < n:
+        if not above[k]:
+            k += 1
+            continue
+        j = k
+        while j + 1 < n and above[j + 1] and t[j + 1] - t[j] <= dt_s * 1.01:
+            j += 1
+        count += (j - k + 1) * dt_s >= min_s - 1e-9
+        k = j + 1
+    return count
+
+
+def _air_table(dirs: list[Path]) -> None:
+    print(
+        "| run | sd of netto - thermal, away from thermals | mean | netto >= 0.5 m/s for >= 5 s "
+        "there, per glider-h | motor-off time circling | of it in >= 0.5 m/s thermal lift |"
+    )
+    print("|---|---|---|---|---|---|")
+    for d in dirs:
+        run = RunFolder.open(d)
+        tel, dt = run.telemetry, run.telemetry_period_s
+        glide = tel[(tel.throttle == 0.0) & (tel.state != "mission_ended") & tel.airborne]
+        away = glide[glide.state.isin(ROUTE) & (glide.lift_true_mps.abs() < 0.05)]
+        err = (away.netto_mps - away.lift_true_mps).to_numpy()
+        gusts = sum(
+            _runs_of((g.netto_mps >= 0.5).to_numpy(), g.t_s.to_numpy(), dt, 5.0)
+            for _, g in away.groupby("glider_id")
+        )
+        hours = len(away) * dt / 3600.0
+        circ = glide[glide.state.isin(CIRCLING)]
+        share = 100.0 * len(circ) / len(glide) if len(glide) else float("nan")
+        in_lift = 100.0 * (circ.lift_true_mps >= 0.5).mean() if len(circ) else float("nan")
+        print(
+            f"| {d.name} | {err.std():.2f} m/s | {err.mean():+.2f} m/s | "
+            f"{gusts / hours if hours else float('nan'):.1f} | {share:.0f} % | {in_lift:.0f} % |"
+        )
+
+
 def main(argv: list[str]) -> int:
     if not argv:
         print(__doc__.strip())
         return 2
+    if argv[0] == "--air":
+        _air_table(run_dirs(argv[1:]))
+        return 0
     if argv[0] == "--core":
         x, y = (float(v) for v in argv[1].split(","))
         _core_table((x, y), run_dirs(argv[2:]))

@@ -41,3 +41,26 @@ def test_paper_turbulent_is_paper_with_light_turbulence_and_the_documented_vario
 def test_bad_atmosphere_names_the_key(bad):
     with pytest.raises(InputError, match="atmosphere"):
         parse_scenario({"name": "t", "atmosphere": bad}, "t")
+
+
+@pytest.mark.parametrize(
+    ("section", "bad"),
+    [
+        ("vario", {"noise_mps": -0.1}),
+        ("vario", {"tau_s": 0.0}),
+        ("soaring", {"sensing": "kalman"}),
+        ("soaring", {"ekf_trigger_tau_s": 0.0}),
+    ],
+)
+def test_bad_vario_or_sensing_names_the_key(section, bad):
+    with pytest.raises(InputError, match=section):
+        parse_scenario({"name": "t", section: bad}, "t")
+
+
+def test_the_vario_instrument_is_built_only_when_asked():
+    from skysurf.sim.build import glider_sensor
+
+    assert glider_sensor(parse_scenario({"name": "t"}, "t"), "glider-1").models == ()
+    sc = parse_scenario({"name": "t", "vario": {"instrument": True}}, "t")
+    (model,) = glider_sensor(sc, "glider-1").models
+    assert (model.spec.noise_mps, model.spec.tau_s, model.spec.bias_mps) == (0.3, 1.0, 0.1)
