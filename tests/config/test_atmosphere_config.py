@@ -64,3 +64,12 @@ def test_the_vario_instrument_is_built_only_when_asked():
     sc = parse_scenario({"name": "t", "vario": {"instrument": True}}, "t")
     (model,) = glider_sensor(sc, "glider-1").models
     assert (model.spec.noise_mps, model.spec.tau_s, model.spec.bias_mps) == (0.3, 1.0, 0.1)
+
+
+def test_paper_ekf_is_paper_with_ekf_sensing():
+    paper = load_scenario(bundled_scenarios_dir() / "paper.toml").model_dump()
+    ekf = load_scenario(bundled_scenarios_dir() / "paper_ekf.toml").model_dump()
+    assert ekf["soaring"].pop("sensing") == "ekf" and paper["soaring"].pop("sensing") == "paper"
+    for key in ("name", "description"):
+        paper.pop(key), ekf.pop(key)
+    assert paper == ekf
