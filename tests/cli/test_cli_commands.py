@@ -10,6 +10,7 @@ from skysurf.analysis.plots import FIGURES
 from skysurf.config.loader import bundled_scenarios_dir
 
 QUICK = str(bundled_scenarios_dir() / "quick.toml")
+ONE_START = str(bundled_scenarios_dir() / "one_thermal.toml")  # one explicit start: 1 glider
 
 
 def cli(*args: str) -> subprocess.CompletedProcess:
@@ -70,6 +71,6 @@ def test_campaign_and_resume(tmp_path):
 
 
 def test_campaign_bad_fleet_is_one_line(tmp_path):
-    r = cli("campaign", QUICK, "--gliders", "2-9", "--out", str(tmp_path / "c"), "--quiet")
+    r = cli("campaign", ONE_START, "--gliders", "1-2", "--out", str(tmp_path / "c"), "--quiet")
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1

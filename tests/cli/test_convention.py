@@ -17,6 +17,7 @@ from skysurf.errors import InputError
 
 QUICK = str(bundled_scenarios_dir() / "quick.toml")
 BENCH = str(bundled_scenarios_dir() / "bench_paths.toml")
+ONE_START = str(bundled_scenarios_dir() / "one_thermal.toml")  # one explicit start: 1 glider
 
 
 def cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
@@ -114,7 +115,8 @@ def test_bad_syntax_is_one_line_naming_the_option(args, option, tmp_path, inproc
 def test_bare_seeds_keeps_its_meaning_with_a_deprecation_line(tmp_path, inproc):
     """`--seeds 3` still means seeds 1..3 and says so once; the bad fleet size stops the
     campaign before anything flies."""
-    r = inproc("campaign", QUICK, "--seeds", "3", "--gliders", "9", "--out", str(tmp_path / "c"))
+    out = str(tmp_path / "c")
+    r = inproc("campaign", ONE_START, "--seeds", "3", "--gliders", "2", "--out", out)
     lines = r.stderr.strip().splitlines()
     assert r.returncode == 2 and len(lines) == 2, r.stderr
     assert lines[0].startswith("skysurf: deprecated: --seeds 3 (seeds 1..3)")
