@@ -215,17 +215,19 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("old", help="the commit before the change (any git revision)")
     p.add_argument("new", help="the commit after it")
     p.add_argument("--set", choices=("quick", "paper", "all"), default="all", dest="which")
-    p.add_argument("--strategies", default=",".join(STRATEGIES), help="comma-separated")
+    p.add_argument(
+        "--strategies",
+        default=",".join(STRATEGIES),
+        help="comma-separated registered names (default: the paper's five and the oracle)",
+    )
     p.add_argument("--jobs", type=int, default=2, help="runs flown at once")
     p.add_argument("--repo", type=Path, default=Path(__file__).resolve().parents[1])
     p.add_argument(
         "--cache", type=Path, default=Path.home() / ".cache" / "skysurf-compare", help="run cache"
     )
     a = p.parse_args(argv)
+    # any registered name (the flock, a plug-in); one unknown to a commit fails its run there
     strategies = tuple(s for s in a.strategies.split(",") if s)
-    unknown = [s for s in strategies if s not in STRATEGIES]
-    if unknown:
-        sys.exit(f"compare_runs: --strategies: unknown {unknown}; known: {', '.join(STRATEGIES)}")
     specs = reference_runs(a.which, strategies)
     shas = [resolve(a.repo, r) for r in (a.old, a.new)]
     trees = [checkout(a.repo, s, a.cache) for s in shas]
