@@ -459,11 +459,10 @@ class Pilot:
         rules = self.cfg.stacking
         circling = self.state in CIRCLING
         is_crowded = bool(self.traffic) and not circling
-        level = self.strategy.lift_rules.join_level_m
-        is_crowded = is_crowded and crowded(self.id, xyz, self.traffic, rules, level) is not None
+        is_crowded = is_crowded and crowded(self.id, xyz, self.traffic, rules) is not None
         yields = circling and bool(self.traffic)
         yields = yields and (
-            must_yield(self.id, xyz, self.circling_since_s, self.traffic, rules, level) is not None
+            must_yield(self.id, xyz, self.circling_since_s, self.traffic, rules) is not None
         )
         return Situation(
             state=self.state,
@@ -527,8 +526,7 @@ class Pilot:
         traffic = self.traffic
         if lead_s > 0.0:
             traffic = [r._replace(z_m=r.z_m + r.climb_mps * lead_s) for r in traffic if r.circling]
-        level = self.strategy.lift_rules.join_level_m
-        return crowded_circling(self.id, (x_m, y_m, alt_m), traffic, self.cfg.stacking, level)
+        return crowded_circling(self.id, (x_m, y_m, alt_m), traffic, self.cfg.stacking)
 
     def _report_climb(self, s: SensedState) -> None:
         """While climbing, report the thermal every status period ("still going", with the

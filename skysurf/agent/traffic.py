@@ -12,13 +12,10 @@ assumption 4: "stacked vertically rather than circling 30 m apart"):
 - :func:`must_yield`: of two gliders circling together whose vertical gap shrinks below
   ``R_safe + yield margin``, the one that started circling later leaves (ties: the higher id).
 
-A strategy may also let gliders share a level (``join_level_m``, beyond the paper): a glider
-joins a circler at its height only from at least ``join_level_m`` plus the entry margin away
-in 3-D, and the later of the two leaves as soon as they are closer than ``join_level_m``.
-Centring pulls both towards one core, so they converge; leaving takes a turn out of the
-circle, in which the gap kept closing by about 20 m on ``paper.toml`` (a yield at R_safe +
-the margin, 40 m, passed at 19.5 m): the yield distance leaves that room above R_safe, and
-the entry margin keeps a glider that just joined from leaving at once.
+Gliders never share a level: a rule that let two circle one thermal at one height while
+they were 60-80 m apart in 3-D broke R_safe twice on ``paper.toml`` (centring draws both
+to one core, and the gap closed at up to 12 m/s, faster than a yield at the decision rate
+and the turn out can open it); docs/results.md has both encounters.
 """
 
 from __future__ import annotations
@@ -45,30 +42,19 @@ def _near(a_xy: tuple[float, float], r: Track, dist_m: float) -> bool:
     return math.hypot(r.x_m - a_xy[0], r.y_m - a_xy[1]) < dist_m
 
 
-def _dist3_m(xyz: tuple[float, float, float], r: Track) -> float:
-    return math.dist(xyz, (r.x_m, r.y_m, r.z_m))
-
-
 def crowded(
     own_id: int,
     xyz: tuple[float, float, float],
     traffic: Iterable[Track],
     rules: StackingRules,
-    join_level_m: float | None = None,
 ) -> Track | None:
-    """The glider that already circles here within the stacking band, if any. With
-    ``join_level_m`` (a strategy's rule beyond the paper), a glider circling at this level
-    leaves room if it is at least that plus the entry margin away in 3-D (the two share the
-    circle, apart, and the joiner is not at once within the yield distance)."""
+    """The glider that already circles here within the stacking band, if any."""
     band = rules.r_safe_m + rules.entry_margin_m
     for r in traffic:
         if r.glider_id == own_id:
             continue
         reach = rules.same_thermal_m if r.circling else rules.passing_m
         if _near(xyz[:2], r, reach) and abs(r.z_m - xyz[2]) < band:
-            room_m = None if join_level_m is None else join_level_m + rules.entry_margin_m
-            if r.circling and room_m is not None and _dist3_m(xyz, r) >= room_m:
-                continue
             return r
     return None
 
@@ -78,11 +64,10 @@ def crowded_circling(
     xyz: tuple[float, float, float],
     traffic: Iterable[Track],
     rules: StackingRules,
-    join_level_m: float | None = None,
 ) -> Track | None:
     """The glider circling within ``same_thermal_m`` of ``xyz`` in the stacking band, if any
     (a mapped lift it circles in is taken for a glider at that height)."""
-    return crowded(own_id, xyz, [r for r in traffic if r.circling], rules, join_level_m)
+    return crowded(own_id, xyz, [r for r in traffic if r.circling], rules)
 
 
 def must_yield(
@@ -91,18 +76,13 @@ def must_yield(
     since_s: float,
     traffic: Iterable[Track],
     rules: StackingRules,
-    join_level_m: float | None = None,
 ) -> Track | None:
-    """The glider this one (circling since ``since_s``) must give the thermal to, if any.
-    With ``join_level_m``, gliders sharing a level yield only when closer than that in 3-D,
-    not for being at the same height."""
+    """The glider this one (circling since ``since_s``) must give the thermal to, if any."""
     band = rules.r_safe_m + rules.yield_margin_m
     for r in traffic:
         if r.glider_id == own_id or not r.circling:
             continue
         if not (_near(xyz[:2], r, rules.same_thermal_m) and abs(r.z_m - xyz[2]) < band):
-            continue
-        if join_level_m is not None and _dist3_m(xyz, r) >= join_level_m:
             continue
         if (r.circling_since_s, r.glider_id) < (since_s, own_id):
             return r

@@ -14,7 +14,8 @@ width, about a kilometre, of every glider. On top of the paper's rules it:
 - lets several gliders share one thermal stacked in height: a lift is taken only if this
   glider would arrive within the stacking band of the glider circling there, and one that
   arrives within it holds clear of the thermal while the band clears (the circler climbs,
-  this glider sinks) and then enters below; two may also share a level, apart;
+  this glider sinks) and then enters below (vertical stacking only: two gliders sharing a
+  level on converging circles broke R_safe twice, docs/results.md);
 - rejoins its lane after a climb (the route goes on from where it left it), and keeps the
   formation together: a glider more than ``catch_up_m`` behind the median progress of the
   gliders it hears (each broadcasts how far along the sweep it is) flies at the MacCready
@@ -59,7 +60,6 @@ FLOCK_LIFT_RULES = LiftRules(
     status_life_s=150.0,  # a thermal reported working lives on about a quarter of c_max
     remaining_life=True,
     stack_at_arrival=True,
-    join_level_m=60.0,  # twice R_safe: share a level across the circle
     wait_for_room_s=90.0,  # hold clear of a taken lift while its stacking band clears
 )
 

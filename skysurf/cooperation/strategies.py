@@ -111,10 +111,6 @@ class LiftRules:
     - ``stack_at_arrival``: a lift another glider circles in counts as taken only if this
       glider would arrive within the stacking band of it (its height at arrival against the
       circler's climb meanwhile), not when their heights are close now.
-    - ``join_level_m``: two gliders may circle one thermal at one level while they are at
-      least this far apart in 3-D (the later one leaves once closer); a glider joins a
-      circler at its level only from this plus the stacking entry margin away.
-      None: the paper's vertical stacking (a level is taken).
     - ``wait_for_room_s``: a glider that reaches a lift another glider circles in within
       the stacking band does not give it up if the band clears soon (the circler climbing,
       this glider sinking): it holds clear of the thermal for up to this long and then enters
@@ -125,7 +121,6 @@ class LiftRules:
     status_life_s: float | None = None
     remaining_life: bool = False
     stack_at_arrival: bool = False
-    join_level_m: float | None = None
     wait_for_room_s: float | None = None
 
 
@@ -325,7 +320,7 @@ def _check_types(s: Any, name: str) -> None:
     life = s.lift_rules.status_life_s
     if life is not None and not (isinstance(life, int | float) and 0.0 < life < math.inf):
         raise ValueError(f"{name}: lift_rules.status_life_s must be positive, got {life!r}")
-    for key in ("join_level_m", "wait_for_room_s"):
+    for key in ("wait_for_room_s",):
         v = getattr(s.lift_rules, key)
         if v is not None and not (isinstance(v, int | float) and 0.0 < v < math.inf):
             raise ValueError(f"{name}: lift_rules.{key} must be positive, got {v!r}")

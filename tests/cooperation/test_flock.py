@@ -109,24 +109,19 @@ def test_the_hold_off_counts_own_entries_only_when_asked():
     assert lm.candidates(0.0, 300.0, 150.0, 1500.0, 120.0, own_entries_only=True) == []
 
 
-def test_sharing_a_level_needs_3d_room_and_yields_at_the_join_level():
+def test_the_flock_stacks_in_height_only():
+    """No level sharing: a circler at this height takes the level wherever it is round the
+    thermal (a rule that shared levels 60-80 m apart broke R_safe twice)."""
     from skysurf.agent.traffic import StackingRules, crowded, must_yield
     from skysurf.interfaces.traffic import Track
 
     rules = StackingRules()
     circler = Track(0.0, 0.0, 500.0, 0.0, 10.0, glider_id=2, circling=True, circling_since_s=0.0)
     across = (90.0, 0.0, 505.0)  # the other side of the circle, same level: 90 m in 3-D
-    assert crowded(1, across, [circler], rules) is circler  # the paper: the level is taken
-    assert crowded(1, across, [circler], rules, join_level_m=60.0) is None
-    assert crowded(1, (40.0, 0.0, 505.0), [circler], rules, join_level_m=60.0) is circler
-    # joining needs the join level plus the entry margin (80 m), not just the join level
-    assert crowded(1, (70.0, 0.0, 505.0), [circler], rules, join_level_m=60.0) is circler
-    # two at one level: the later yields once closer than the join level in 3-D, which
-    # leaves room above R_safe for the turn out (a yield at 40 m passed at 19.5 m)
+    assert crowded(1, across, [circler], rules) is circler
     assert must_yield(1, across, 10.0, [circler], rules) is circler
-    assert must_yield(1, across, 10.0, [circler], rules, join_level_m=60.0) is None
-    assert must_yield(1, (55.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
-    assert must_yield(1, (35.0, 0.0, 505.0), 10.0, [circler], rules, 60.0) is circler
+    assert crowded(1, (90.0, 0.0, 560.0), [circler], rules) is None  # stacked above: room
+    assert not hasattr(STRATEGIES["flock"].lift_rules, "join_level_m")
 
 
 def _going_to_a_taken_lift(circler_dz_m: float, circler_climb_mps: float, wait_s=90.0):
