@@ -20,6 +20,7 @@ import fnmatch
 import os
 import resource
 import shutil
+import sys
 import time
 from pathlib import Path
 
@@ -219,6 +220,19 @@ def pytest_terminal_summary(terminalreporter, config):
 
 
 # ---- fixtures -------------------------------------------------------------------------------
+
+
+@pytest.fixture(autouse=True)
+def _console_reset():
+    """`skysurf.cli.main` run in the test process diverts native stdout and keeps the real
+    one as the console for the rest of the process, as a command should. pytest's capture
+    puts stdout and fd 1 back between tests, but the console would stay the first test's
+    capture file: forget it after the test, so that later tests capture what they print."""
+    yield
+    quiet = sys.modules.get("skysurf.fdm.quiet")
+    if quiet is not None and quiet._console is not None:
+        quiet._console.close()
+        quiet._console = None
 
 
 @pytest.fixture(scope="session", autouse=True)
