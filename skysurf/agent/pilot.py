@@ -503,7 +503,7 @@ class Pilot:
         """The lift source's lift to head for: (distance, arrived), or (None, False)."""
         going = self.state is SoarState.GO_TO_MAPPED_LIFT
         fix = self.lift_source.find(s, going, self._target_feature)
-        self._hold_radius_m = fix.hold_radius_m if fix is not None and going else None
+        self._hold_radius_m = fix.hold_radius_m if fix is not None else None  # set only going
         if fix is None:
             return None, False
         self._target_feature = fix.feature_id

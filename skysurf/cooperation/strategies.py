@@ -320,10 +320,9 @@ def _check_types(s: Any, name: str) -> None:
     life = s.lift_rules.status_life_s
     if life is not None and not (isinstance(life, int | float) and 0.0 < life < math.inf):
         raise ValueError(f"{name}: lift_rules.status_life_s must be positive, got {life!r}")
-    for key in ("wait_for_room_s",):
-        v = getattr(s.lift_rules, key)
-        if v is not None and not (isinstance(v, int | float) and 0.0 < v < math.inf):
-            raise ValueError(f"{name}: lift_rules.{key} must be positive, got {v!r}")
+    wait = s.lift_rules.wait_for_room_s
+    if wait is not None and not (isinstance(wait, int | float) and 0.0 < wait < math.inf):
+        raise ValueError(f"{name}: lift_rules.wait_for_room_s must be positive, got {wait!r}")
     for hook in ("accepts_lift", "search_airspeed_mps", "plan_route"):
         if not callable(getattr(s, hook)):
             raise TypeError(f"{name}: {hook} must be a method")
