@@ -144,6 +144,47 @@
     <property value="1.0"> ap/yaw-beta-gain </property>
     <property value="0.3"> ap/yaw-damper-gain </property>
   </system>
+  <!-- The aerodynamic derivatives: one named property each, read by the aerodynamic
+       functions below and by the dynamic-inversion inner loop (Systems/ap_sdre.xml), so
+       the model and the controller's model of it have one source. Angles and the
+       dimensionless rates p b/2V, q c/2V, r b/2V in radians; per radian. Declared here,
+       before the systems, so these values win over any default a generic system gives. -->
+  <system name="phoenix2400-aero-derivatives">
+    <!-- [est] CLq 4.0 /rad: the tail's lift with pitch rate -->
+    <property value="4.0"> aero/coefficient/CLq </property>
+    <!-- [est] CLde 0.24 /rad -->
+    <property value="0.24"> aero/coefficient/CLde </property>
+    <!-- [est] CYbeta -0.30 /rad -->
+    <property value="-0.30"> aero/coefficient/CYbeta </property>
+    <!-- [est] CYdr 0.10 /rad (positive rudder yaws the nose left) -->
+    <property value="0.10"> aero/coefficient/CYdr </property>
+    <!-- [est] Clbeta -0.08 /rad (polyhedral) -->
+    <property value="-0.08"> aero/coefficient/Clbeta </property>
+    <!-- [est] Clp -0.55 -->
+    <property value="-0.55"> aero/coefficient/Clp </property>
+    <!-- [est] Clr +0.15 (about CL/4 at cruise CL) -->
+    <property value="0.15"> aero/coefficient/Clr </property>
+    <!-- [est] Clda +0.17 /rad (positive aileron rolls right); no Cldr: the rudder's
+         roll moment is left out of this model -->
+    <property value="0.17"> aero/coefficient/Clda </property>
+    <!-- [est] Cm0 +0.02, Cmalpha -0.70 /rad (static margin ~13 % MAC) -->
+    <property value="0.02"> aero/coefficient/Cm0 </property>
+    <property value="-0.70"> aero/coefficient/Cmalpha </property>
+    <!-- [est] Cmq -15, Cmalphadot -5 -->
+    <property value="-15"> aero/coefficient/Cmq </property>
+    <property value="-5"> aero/coefficient/Cmalphadot </property>
+    <!-- [est] Cmde -0.90 /rad (positive elevator pitches the nose down) -->
+    <property value="-0.90"> aero/coefficient/Cmde </property>
+    <!-- [est] Cnbeta +0.05 /rad (weathercock stability) -->
+    <property value="0.05"> aero/coefficient/Cnbeta </property>
+    <!-- [est] Cnp -0.06, Cnr -0.05 -->
+    <property value="-0.06"> aero/coefficient/Cnp </property>
+    <property value="-0.05"> aero/coefficient/Cnr </property>
+    <!-- [est] Cnda -0.015 /rad (adverse yaw) -->
+    <property value="-0.015"> aero/coefficient/Cnda </property>
+    <!-- [est] Cndr -0.035 /rad (positive rudder yaws the nose left) -->
+    <property value="-0.035"> aero/coefficient/Cndr </property>
+  </system>
   <!-- Autopilot channels, in execution order: modes, outer loops, inner loops. -->
   <system file="ap_modes"/>
   <system file="ap_heading"/>
@@ -321,11 +362,11 @@
     <function name="aero/function/cl">
       <sum>
         <property> aero/function/cl-alpha </property>
-        <!-- [est] CLq 4.0 /rad (tail contribution) -->
-        <product> <value> 4.0 </value> <property> aero/function/ci2vel </property>
+        <!-- pitch-rate lift, aero/coefficient/CLq -->
+        <product> <property> aero/coefficient/CLq </property> <property> aero/function/ci2vel </property>
                   <property> velocities/q-aero-rad_sec </property> </product>
-        <!-- [est] CLde 0.24 /rad -->
-        <product> <value> 0.24 </value> <property> fcs/elevator-pos-rad </property> </product>
+        <!-- elevator lift, aero/coefficient/CLde -->
+        <product> <property> aero/coefficient/CLde </property> <property> fcs/elevator-pos-rad </property> </product>
       </sum>
     </function>
 
@@ -415,133 +456,133 @@
 
     <axis name="SIDE">
       <function name="aero/force/side-beta">
-        <description>[est] CYbeta -0.30</description>
+        <description>sideslip side force, aero/coefficient/CYbeta</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
-          <value> -0.30 </value> <property> aero/beta-rad </property>
+          <property> aero/coefficient/CYbeta </property> <property> aero/beta-rad </property>
         </product>
       </function>
       <function name="aero/force/side-dr">
-        <description>[est] CYdr 0.10 (positive rudder yaws the nose left)</description>
+        <description>rudder side force, aero/coefficient/CYdr</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
-          <value> 0.10 </value> <property> fcs/rudder-pos-rad </property>
+          <property> aero/coefficient/CYdr </property> <property> fcs/rudder-pos-rad </property>
         </product>
       </function>
     </axis>
 
     <axis name="ROLL">
       <function name="aero/moment/roll-beta">
-        <description>[est] Clbeta -0.08 (polyhedral)</description>
+        <description>dihedral effect, aero/coefficient/Clbeta</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> -0.08 </value> <property> aero/beta-rad </property>
+          <property> aero/coefficient/Clbeta </property> <property> aero/beta-rad </property>
         </product>
       </function>
       <function name="aero/moment/roll-p">
-        <description>[est] Clp -0.55</description>
+        <description>roll damping, aero/coefficient/Clp</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property> <property> aero/function/bi2vel </property>
-          <value> -0.55 </value> <property> velocities/p-aero-rad_sec </property>
+          <property> aero/coefficient/Clp </property> <property> velocities/p-aero-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/roll-r">
-        <description>[est] Clr +0.15 (about CL/4 at cruise CL)</description>
+        <description>roll due to yaw rate, aero/coefficient/Clr</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property> <property> aero/function/bi2vel </property>
-          <value> 0.15 </value> <property> velocities/r-aero-rad_sec </property>
+          <property> aero/coefficient/Clr </property> <property> velocities/r-aero-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/roll-da">
-        <description>[est] Clda +0.17 /rad (positive aileron rolls right)</description>
+        <description>aileron roll power, aero/coefficient/Clda</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> 0.17 </value> <property> fcs/left-aileron-pos-rad </property>
+          <property> aero/coefficient/Clda </property> <property> fcs/left-aileron-pos-rad </property>
         </product>
       </function>
     </axis>
 
     <axis name="PITCH">
       <function name="aero/moment/pitch-basic">
-        <description>[est] Cm0 +0.02, Cmalpha -0.70 /rad (static margin ~13 % MAC)</description>
+        <description>static pitching moment, aero/coefficient/Cm0 and Cmalpha</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/cbarw-ft </property>
           <sum>
-            <value> 0.02 </value>
-            <product> <value> -0.70 </value> <property> aero/alpha-rad </property> </product>
+            <property> aero/coefficient/Cm0 </property>
+            <product> <property> aero/coefficient/Cmalpha </property> <property> aero/alpha-rad </property> </product>
           </sum>
         </product>
       </function>
       <function name="aero/moment/pitch-q">
-        <description>[est] Cmq -15</description>
+        <description>pitch damping, aero/coefficient/Cmq</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/cbarw-ft </property> <property> aero/function/ci2vel </property>
-          <value> -15 </value> <property> velocities/q-aero-rad_sec </property>
+          <property> aero/coefficient/Cmq </property> <property> velocities/q-aero-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/pitch-alphadot">
-        <description>[est] Cmalphadot -5</description>
+        <description>downwash lag, aero/coefficient/Cmalphadot</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/cbarw-ft </property> <property> aero/function/ci2vel </property>
-          <value> -5 </value> <property> aero/alphadot-rad_sec </property>
+          <property> aero/coefficient/Cmalphadot </property> <property> aero/alphadot-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/pitch-de">
-        <description>[est] Cmde -0.90 /rad (positive elevator pitches the nose down)</description>
+        <description>elevator pitch power, aero/coefficient/Cmde</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/cbarw-ft </property>
-          <value> -0.90 </value> <property> fcs/elevator-pos-rad </property>
+          <property> aero/coefficient/Cmde </property> <property> fcs/elevator-pos-rad </property>
         </product>
       </function>
     </axis>
 
     <axis name="YAW">
       <function name="aero/moment/yaw-beta">
-        <description>[est] Cnbeta +0.05 (weathercock stability)</description>
+        <description>weathercock stability, aero/coefficient/Cnbeta</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> 0.05 </value> <property> aero/beta-rad </property>
+          <property> aero/coefficient/Cnbeta </property> <property> aero/beta-rad </property>
         </product>
       </function>
       <function name="aero/moment/yaw-p">
-        <description>[est] Cnp -0.06</description>
+        <description>yaw due to roll rate, aero/coefficient/Cnp</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property> <property> aero/function/bi2vel </property>
-          <value> -0.06 </value> <property> velocities/p-aero-rad_sec </property>
+          <property> aero/coefficient/Cnp </property> <property> velocities/p-aero-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/yaw-r">
-        <description>[est] Cnr -0.05</description>
+        <description>yaw damping, aero/coefficient/Cnr</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property> <property> aero/function/bi2vel </property>
-          <value> -0.05 </value> <property> velocities/r-aero-rad_sec </property>
+          <property> aero/coefficient/Cnr </property> <property> velocities/r-aero-rad_sec </property>
         </product>
       </function>
       <function name="aero/moment/yaw-da">
-        <description>[est] Cnda -0.015 /rad (adverse yaw)</description>
+        <description>adverse yaw, aero/coefficient/Cnda</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> -0.015 </value> <property> fcs/left-aileron-pos-rad </property>
+          <property> aero/coefficient/Cnda </property> <property> fcs/left-aileron-pos-rad </property>
         </product>
       </function>
       <function name="aero/moment/yaw-dr">
-        <description>[est] Cndr -0.035 /rad (positive rudder yaws the nose left)</description>
+        <description>rudder yaw power, aero/coefficient/Cndr</description>
         <product>
           <property> aero/qbar-psf </property> <property> metrics/Sw-sqft </property>
           <property> metrics/bw-ft </property>
-          <value> -0.035 </value> <property> fcs/rudder-pos-rad </property>
+          <property> aero/coefficient/Cndr </property> <property> fcs/rudder-pos-rad </property>
         </product>
       </function>
     </axis>
