@@ -1,21 +1,30 @@
 """The fault-kind extension point: what a scenario's ``[[faults]]`` entries may inject.
 
-A fault strikes one glider at ``at_s``. Today there is one kind, ``lost``: the glider is
-retired (a radio or airframe loss) and the mission goes on; its status becomes ``lost``.
-Each new kind (motor failure, stuck surface, sensor bias or noise, radio silence or loss) is
-one more member: where it acts (the FDM's properties, the sensed state between the FDM and the
-brain, or the radio), what it does at its onset and, for a fault with an end, at ``until_s``.
+A fault strikes one glider at ``at_s`` and, with ``until_s``, ends there (else it lasts to the
+end of the glider's flight or of the mission); a glider may carry several. A kind says where
+it acts (:class:`FaultLayer`), what its ``value`` means (:class:`FaultValue`: unit and
+bounds, or no value) and which ``surface`` it takes, and acts through the hook of its layer:
 
-``[[faults]] kind`` takes its choices from :data:`FAULT_KINDS`; third parties add kinds with
+- ``glider``: nothing to hook; a kind that ``retires`` takes the glider out at the onset;
+- ``fdm``: ``set_fdm(fdm, strike, on)`` writes the airframe's fault properties (JSBSim does the
+  rest, in its own XML systems);
+- ``sensed``: ``sensor(strike, rng)`` gives a sensor model of the sensed-state layer
+  (:mod:`skysurf.sensors.sensed`), which acts while ``strike.active``;
+- ``radio``: ``link(strike, rng)`` gives a :class:`LinkFault` the radio consults per message.
+
+So the brain learns of a fault only through what it senses or hears. ``[[faults]] kind`` takes
+its choices from :data:`FAULT_KINDS`; third parties add kinds with
 ``register_fault_kind(kind)`` or the entry point group ``skysurf.fault_kinds``. A leaf module
-(it imports only the registry), so the scenario schema and the sim may both use it.
+(it imports only the registry; the kinds' hooks import their models when called), so the
+scenario schema and the sim may both use it.
 """
 
 from __future__ import annotations
 
 import enum
+import math
 from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
+from typing import Any, Protocol, runtime_checkable
 
 from skysurf.registry import Registry
 
@@ -24,9 +33,13 @@ __all__ = [
     "LOST",
     "FaultKind",
     "FaultLayer",
+    "FaultValue",
+    "LinkFault",
     "LostFault",
+    "Strike",
     "check_fault_kind",
     "register_fault_kind",
+    "spec_problem",
 ]
 
 
@@ -39,9 +52,37 @@ class FaultLayer(enum.Enum):
     RADIO = "radio"
 
 
+_HOOKS = {FaultLayer.FDM: "set_fdm", FaultLayer.SENSED: "sensor", FaultLayer.RADIO: "link"}
+"""The hook a kind of each layer provides (GLIDER: none)."""
+
+
+@dataclass(frozen=True)
+class FaultValue:
+    """What a kind's ``value`` key means: its unit and its bounds (``low < value`` when
+    ``low_open``, else ``low <= value``; ``value <= high``); ``required`` False: it may be left
+    out (``meaning`` says what that means)."""
+
+    unit: str
+    low: float
+    high: float
+    meaning: str
+    low_open: bool = False
+    required: bool = True
+
+    def problem(self, value: float | None) -> str | None:
+        """Why ``value`` is not valid for this kind, or None."""
+        if value is None:
+            return "required for this kind" if self.required else None
+        ok_low = value > self.low if self.low_open else value >= self.low
+        if not (math.isfinite(value) and ok_low and value <= self.high):
+            op = ">" if self.low_open else ">="
+            return f"must be {op} {self.low:g} and <= {self.high:g} ({self.unit}), got {value:g}"
+        return None
+
+
 @runtime_checkable
 class FaultKind(Protocol):
-    """One kind of injectable fault."""
+    """One kind of injectable fault (and, by layer, its hook: see the module's docstring)."""
 
     name: str
     """Registry name (``[[faults]] kind``)."""
@@ -51,15 +92,54 @@ class FaultKind(Protocol):
     """True when the glider leaves the mission at the onset, with status ``name``."""
     summary: str
     """One line for docs and reports: what the fault does."""
+    value: FaultValue | None
+    """What ``[[faults]] value`` means for this kind (None: the kind takes no value)."""
+    surfaces: tuple[str, ...]
+    """The ``[[faults]] surface`` names it takes (empty: it takes none)."""
+
+
+class Strike:
+    """One ``[[faults]]`` entry during a mission: its spec, its kind and whether it acts now.
+
+    The mission sets ``active`` at the onset and clears it at the end (decision ticks); the
+    sensor models and radio links of the fault read it."""
+
+    __slots__ = ("active", "ended_s", "index", "kind", "spec", "started_s")
+
+    def __init__(self, index: int, spec: Any, kind: FaultKind):
+        self.index = index  # the entry's place in [[faults]]
+        self.spec = spec  # skysurf.config.scenario.FaultSpec
+        self.kind = kind
+        self.active = False
+        self.started_s: float | None = None
+        self.ended_s: float | None = None
+
+    @property
+    def value(self) -> float | None:
+        return self.spec.value
+
+
+@runtime_checkable
+class LinkFault(Protocol):
+    """A radio fault of one glider: whether a message it sends or should hear is lost."""
+
+    def drops(self) -> bool:
+        """True when this message is lost at this glider's end (one call per message)."""
+        ...
 
 
 def check_fault_kind(kind: object) -> None:
     """The structural check run at registration."""
-    assert isinstance(kind, FaultKind), "needs name, layer, retires and summary"
+    assert isinstance(kind, FaultKind), "needs name, layer, retires, summary, value, surfaces"
     assert isinstance(kind.name, str) and kind.name, "name must be a non-empty string"
     assert isinstance(kind.layer, FaultLayer), "layer must be a FaultLayer"
     assert isinstance(kind.retires, bool), "retires must be a bool"
     assert isinstance(kind.summary, str) and kind.summary, "summary must say what it does"
+    assert kind.value is None or isinstance(kind.value, FaultValue), "value: a FaultValue"
+    assert isinstance(kind.surfaces, tuple), "surfaces must be a tuple of names"
+    assert all(isinstance(s, str) and s for s in kind.surfaces), "surface names: strings"
+    hook = _HOOKS.get(kind.layer)
+    assert hook is None or callable(getattr(kind, hook, None)), f"needs its hook {hook}()"
 
 
 FAULT_KINDS: Registry[FaultKind] = Registry(
@@ -73,6 +153,20 @@ def register_fault_kind(kind: FaultKind, *, replace: bool = False) -> FaultKind:
     return FAULT_KINDS.register(kind, replace=replace)
 
 
+def spec_problem(kind: FaultKind, value: float | None, surface: str | None) -> tuple[str, str]:
+    """The key (``value`` or ``surface``) and message of what is wrong with a ``[[faults]]``
+    entry's parameters for ``kind``, or ``("", "")``."""
+    if kind.value is None and value is not None:
+        return "value", f"fault kind {kind.name!r} takes no value"
+    if kind.value is not None and (msg := kind.value.problem(value)):
+        return "value", msg
+    if not kind.surfaces and surface is not None:
+        return "surface", f"fault kind {kind.name!r} takes no surface"
+    if kind.surfaces and surface not in kind.surfaces:
+        return "surface", f"must be one of {', '.join(kind.surfaces)}, got {surface!r}"
+    return "", ""
+
+
 @dataclass(frozen=True)
 class LostFault:
     """The glider is lost at the onset: retired quietly, the rest of the fleet flies on."""
@@ -81,6 +175,127 @@ class LostFault:
     layer: FaultLayer = FaultLayer.GLIDER
     retires: bool = True
     summary: str = "the glider is lost (radio or airframe) and retired; the mission goes on"
+    value: FaultValue | None = None
+    surfaces: tuple[str, ...] = ()
 
 
 LOST = register_fault_kind(LostFault())
+
+
+# ---- the sensed-state layer's faults (models: skysurf.sensors.fault_models) ----------------
+
+
+@dataclass(frozen=True)
+class VarioBiasFault:
+    """A constant error of the vario's reading (a mis-set compensation, a blocked probe)."""
+
+    name: str = "vario_bias"
+    layer: FaultLayer = FaultLayer.SENSED
+    retires: bool = False
+    summary: str = "adds value m/s to the vario reading the brain reads"
+    value: FaultValue | None = FaultValue("m/s", -5.0, 5.0, "the bias")
+    surfaces: tuple[str, ...] = ()
+
+    def sensor(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import VarioBias
+
+        return VarioBias(strike)
+
+
+@dataclass(frozen=True)
+class VarioNoiseFault:
+    """White noise on the vario's reading (a failing pressure sensor, vibration)."""
+
+    name: str = "vario_noise"
+    layer: FaultLayer = FaultLayer.SENSED
+    retires: bool = False
+    summary: str = "adds white noise of sigma value m/s to the vario reading"
+    value: FaultValue | None = FaultValue("m/s", 0.0, 5.0, "the noise's sigma", low_open=True)
+    surfaces: tuple[str, ...] = ()
+
+    def sensor(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import VarioNoise
+
+        return VarioNoise(strike, rng)
+
+
+@dataclass(frozen=True)
+class GpsNoiseFault:
+    """White noise on the horizontal GPS fix (multipath, a degraded constellation)."""
+
+    name: str = "gps_noise"
+    layer: FaultLayer = FaultLayer.SENSED
+    retires: bool = False
+    summary: str = "adds white noise of sigma value m to each horizontal coordinate of the fix"
+    value: FaultValue | None = FaultValue("m", 0.0, 1000.0, "the noise's sigma", low_open=True)
+    surfaces: tuple[str, ...] = ()
+
+    def sensor(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import GpsNoise
+
+        return GpsNoise(strike, rng)
+
+
+@dataclass(frozen=True)
+class GpsDropoutFault:
+    """No GPS fix: the brain keeps reading the last one (held, not dead-reckoned)."""
+
+    name: str = "gps_dropout"
+    layer: FaultLayer = FaultLayer.SENSED
+    retires: bool = False
+    summary: str = "no new GPS fix: the last horizontal position and ground velocity are held"
+    value: FaultValue | None = None
+    surfaces: tuple[str, ...] = ()
+
+    def sensor(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import GpsDropout
+
+        return GpsDropout(strike)
+
+
+# ---- the radio's faults (links: skysurf.sensors.fault_models) ------------------------------
+
+
+@dataclass(frozen=True)
+class RadioSilentFault:
+    """A dead radio: the glider neither sends nor hears."""
+
+    name: str = "radio_silent"
+    layer: FaultLayer = FaultLayer.RADIO
+    retires: bool = False
+    summary: str = "the glider's radio neither sends nor hears"
+    value: FaultValue | None = None
+    surfaces: tuple[str, ...] = ()
+
+    def link(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import SilentLink
+
+        return SilentLink(strike)
+
+
+@dataclass(frozen=True)
+class RadioLossFault:
+    """A lossy link: each message the glider sends or should hear is lost with a probability."""
+
+    name: str = "radio_loss"
+    layer: FaultLayer = FaultLayer.RADIO
+    retires: bool = False
+    summary: str = "each message the glider sends or should hear is lost with probability value"
+    value: FaultValue | None = FaultValue("1", 0.0, 1.0, "the loss probability", low_open=True)
+    surfaces: tuple[str, ...] = ()
+
+    def link(self, strike: Strike, rng: Any):
+        from skysurf.sensors.fault_models import LossyLink
+
+        return LossyLink(strike, rng)
+
+
+for _kind in (
+    VarioBiasFault(),
+    VarioNoiseFault(),
+    GpsNoiseFault(),
+    GpsDropoutFault(),
+    RadioSilentFault(),
+    RadioLossFault(),
+):
+    register_fault_kind(_kind)

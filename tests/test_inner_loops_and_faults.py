@@ -44,6 +44,11 @@ def test_lost_is_today_s_kind_and_a_registered_kind_is_accepted():
         layer: FaultLayer = FaultLayer.SENSED
         retires: bool = False
         summary: str = "adds a bias to the vario"
+        value: object = None
+        surfaces: tuple = ()
+
+        def sensor(self, strike, rng):
+            return None
 
     register_fault_kind(Bias())
     try:
@@ -60,9 +65,9 @@ def test_lost_is_today_s_kind_and_a_registered_kind_is_accepted():
     [
         ('[autopilot]\ninner_loop = "sdre"\n', "autopilot.inner_loop", "unknown inner loop 'sdre'"),
         (
-            '[[faults]]\nglider = 1\nat_s = 5.0\nkind = "motor_failure"\n',
+            '[[faults]]\nglider = 1\nat_s = 5.0\nkind = "fire"\n',
             "faults.0.kind",
-            "unknown fault kind 'motor_failure'",
+            "unknown fault kind 'fire'",
         ),
     ],
 )

@@ -35,7 +35,7 @@ from shapely.validation import explain_validity
 from skysurf.autopilot.inner_loops import INNER_LOOPS
 from skysurf.bench.config import BenchPathsConfig
 from skysurf.cooperation.strategies import STRATEGIES
-from skysurf.faults import FAULT_KINDS
+from skysurf.faults import FAULT_KINDS, spec_problem
 from skysurf.fdm.airframe import DEFAULT_AIRFRAME, AirframeMetadata
 from skysurf.interfaces.coverage import SweepRule
 from skysurf.interfaces.rates import Rates
@@ -584,12 +584,16 @@ class NoFlyZone(_Section):
 
 class FaultSpec(_Section):
     """One [[faults]] entry: glider ``glider`` (1-based) is struck at ``at_s`` by a fault of a
-    registered ``kind`` (:data:`skysurf.faults.FAULT_KINDS`). Today's only kind, ``lost``, is a
-    radio or airframe failure: the glider is retired, the mission goes on."""
+    registered ``kind`` (:data:`skysurf.faults.FAULT_KINDS`), until ``until_s`` if given (else
+    to the end of its flight). ``value`` and ``surface`` are the kind's parameters (its unit
+    and bounds: docs/reliability.md). A glider may carry several faults."""
 
     glider: Int = Field(ge=1)  # the glider (1-based)
-    at_s: Float = Field(ge=0.0)  # when
+    at_s: Float = Field(ge=0.0)  # when it strikes
+    until_s: Float | None = None  # when it ends (> at_s); unset: it lasts
     kind: Str = "lost"  # a registered fault kind
+    value: Float | None = None  # the kind's magnitude, in the kind's unit
+    surface: Str | None = None  # the surface of an actuator fault
     reason: Str = "injected fault"  # logged with the fault event
 
     @field_validator("kind")
@@ -723,6 +727,14 @@ class Scenario(_Section):
                     f"faults.{i}.at_s",
                     f"at_s ({fault.at_s:g}) lies after the mission's end ({self.duration_s:g} s)",
                 )
+            if fault.until_s is not None and not fault.until_s > fault.at_s:
+                raise RuleError(
+                    f"faults.{i}.until_s",
+                    f"until_s ({fault.until_s:g}) must be after at_s ({fault.at_s:g})",
+                )
+            key, msg = spec_problem(FAULT_KINDS[fault.kind], fault.value, fault.surface)
+            if key:
+                raise RuleError(f"faults.{i}.{key}", msg)
         return self
 
     @property

@@ -13,7 +13,13 @@ from typing import Any
 from skysurf.atomic import write_atomic, write_json
 from skysurf.runfolder import names
 from skysurf.runfolder.names import SCHEMA_VERSION
-from skysurf.runfolder.summary import ConstraintSummary, GliderSummary, Summary, upgrade
+from skysurf.runfolder.summary import (
+    ConstraintSummary,
+    FaultSummary,
+    GliderSummary,
+    Summary,
+    upgrade,
+)
 
 # The reader and the rows load pandas: they are imported on first use, so that importing the
 # package (a campaign worker does, before it pins the BLAS threads) loads no numpy.
@@ -43,6 +49,7 @@ __all__ = [
     "ConstraintSummary",
     "DetectionRow",
     "EventRow",
+    "FaultSummary",
     "GliderSummary",
     "MapRow",
     "RunFolder",

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-SCHEMA_VERSION = 3
+SCHEMA_VERSION = 4
 """Version of the run-folder schema written by this skysurf (manifest.json, summary.json).
 
 Version 1 is every folder written before the key existed (no ``schema_version``): the same
 files and columns; it is read through an explicit upgrade (:mod:`skysurf.runfolder.summary`).
 Version 3 adds each glider's honest climb figures (``thermal_gain_m``, ``strong_climb_s``) to
-the summary; a version 2 folder reads them as None.
+the summary; a version 2 folder reads them as None. Version 4 adds an entry per injected
+fault (``faults``) to the summary; a version 3 folder reads it as None.
 """
 
 SCENARIO = "scenario.toml"

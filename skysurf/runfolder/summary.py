@@ -18,9 +18,10 @@ from typing import Any
 from skysurf.errors import InputError
 from skysurf.runfolder.names import SCHEMA_VERSION
 
-__all__ = ["ConstraintSummary", "GliderSummary", "Summary", "upgrade"]
+__all__ = ["ConstraintSummary", "FaultSummary", "GliderSummary", "Summary", "upgrade"]
 
 _KEY = "schema_version"
+_LISTS = ("gliders", "faults")  # the parts that are lists of records
 
 
 @dataclass(frozen=True)
@@ -44,6 +45,22 @@ class GliderSummary:
 
 
 @dataclass(frozen=True)
+class FaultSummary:
+    """One ``[[faults]]`` entry as flown: what was asked and when it really acted (both None
+    when it never struck: its glider's flight had ended before ``at_s``)."""
+
+    glider: int
+    kind: str
+    at_s: float
+    until_s: float | None
+    value: float | None
+    surface: str | None
+    reason: str
+    started_s: float | None  # when it struck (the first decision tick at or after at_s)
+    ended_s: float | None  # when it ended: until_s, its glider's end, or the mission's
+
+
+@dataclass(frozen=True)
 class ConstraintSummary:
     """The mission's constraint measures (fractions of decision ticks, counts, glider-seconds)."""
 
@@ -60,7 +77,7 @@ class ConstraintSummary:
 class Summary:
     """Run-level figures: identity, rates, the paper's F1-F3, counts, constraints, gliders."""
 
-    status: str  # ok or degraded (a glider diverged or was lost)
+    status: str  # ok, or degraded (a fault struck, or a glider diverged)
     scenario: str
     strategy: str
     reads_truth: bool
@@ -80,6 +97,8 @@ class Summary:
     updrafts_exploited: int
     constraints: ConstraintSummary
     gliders: tuple[GliderSummary, ...]
+    # one entry per [[faults]] entry, in the scenario's order; None in folders of schema 3
+    faults: tuple[FaultSummary, ...] | None = ()
     schema_version: int = SCHEMA_VERSION
 
     def to_dict(self) -> dict[str, Any]:
@@ -91,7 +110,7 @@ class Summary:
             v = getattr(self, f.name)
             if f.name == "constraints":
                 v = dataclasses.asdict(v)
-            elif f.name == "gliders":
+            elif f.name in _LISTS and v is not None:
                 v = [dataclasses.asdict(g) for g in v]
             out[f.name] = v
         return out
@@ -99,7 +118,7 @@ class Summary:
     def scalars(self) -> dict[str, Any]:
         """The run-level figures without the nested parts and the schema version."""
         d = self.to_dict()
-        for k in (_KEY, "constraints", "gliders"):
+        for k in (_KEY, "constraints", *_LISTS):
             d.pop(k)
         return d
 
@@ -124,6 +143,16 @@ class Summary:
             )
             for i, g in enumerate(rows)
         )
+        if doc.get("faults", ()) is not None:  # None: a schema 3 folder (upgraded)
+            rows = _part(doc, "faults", list, path)
+            kw["faults"] = tuple(
+                FaultSummary(
+                    **_take(FaultSummary, _obj(f, f"faults[{i}]", path), path, f"faults[{i}].")
+                )
+                for i, f in enumerate(rows)
+            )
+        else:
+            kw["faults"] = None
         return cls(**kw)
 
 
@@ -145,7 +174,7 @@ def _take(cls: type, doc: Mapping[str, Any], path: str | Path, prefix: str) -> d
     """The scalar fields of ``cls`` from ``doc``; nested parts are left to the caller."""
     out: dict[str, Any] = {}
     for f in dataclasses.fields(cls):
-        if f.name in ("constraints", "gliders"):
+        if f.name in ("constraints", *_LISTS):
             continue
         if f.name not in doc:
             raise InputError(
@@ -173,7 +202,21 @@ def _v2_to_v3(doc: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-_UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {1: _v1_to_v2, 2: _v2_to_v3}
+def _v3_to_v4(doc: dict[str, Any]) -> dict[str, Any]:
+    """Version 4 adds one entry per injected fault to the summary; a version 3 summary did
+    not record them, so ``faults`` reads as None (not an empty list: its events table has the
+    ``fault`` events of any fault it flew). A manifest gains nothing."""
+    out = {**doc, _KEY: 4}
+    if "gliders" in doc:
+        out = {**out, "faults": doc.get("faults")}
+    return out
+
+
+_UPGRADES: dict[int, Callable[[dict[str, Any]], dict[str, Any]]] = {
+    1: _v1_to_v2,
+    2: _v2_to_v3,
+    3: _v3_to_v4,
+}
 """version -> the function that turns a document of that version into the next one."""
 
 

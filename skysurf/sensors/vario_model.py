@@ -51,6 +51,7 @@ class VarioInstrument:
     return the same reading, so the reading depends on the sample times only."""
 
     __slots__ = ("_energy", "_lag", "_reading", "_rng", "_t_s", "spec")
+    is_vario = True  # the vario instrument of the stack (a vario fault acts on its reading)
 
     def __init__(self, spec: VarioSpec, rng: np.random.Generator):
         self.spec = spec

@@ -63,6 +63,16 @@ def polar_model(aircraft_dir: Path, fdm_hz: int = 120) -> PolarModel:
 
 
 @dataclass
+class RadioCounts:
+    """A glider's messages, counted in missions with radio faults: sent (one per peer and
+    message), delivered of those, and heard."""
+
+    sent: int = 0
+    delivered: int = 0
+    heard: int = 0
+
+
+@dataclass
 class GliderRun:
     """A glider in the mission and its book-keeping."""
 
@@ -81,6 +91,7 @@ class GliderRun:
     thermal_id: int = -1  # the true thermal of the current soaring episode (truth side)
     tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
     sensor: StateSensor = field(default_factory=StateSensor)  # truth -> the brain's view
+    radio: RadioCounts = field(default_factory=lambda: RadioCounts())  # with radio faults
 
     @property
     def id(self) -> int:

@@ -42,6 +42,7 @@ from skysurf.sim.build import (
     independent_pattern,
     polar_model,
 )
+from skysurf.sim.faults import FaultSchedule
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.manager_adapter import ManagerAdapter
 from skysurf.sim.monitors import ConstraintMonitor, SeparationMonitor, ZoneMonitor
@@ -107,9 +108,7 @@ class Mission:
         self.recorder = Recorder()
         self.manager = ManagerAdapter(self) if self.strategy.coordinated else None
         self._build_monitors()
-        self._faults = {}  # glider id -> its first injected fault
-        for f in sorted(sc.faults, key=lambda f: f.at_s):
-            self._faults.setdefault(f.glider, f)
+        self.faults = FaultSchedule(sc, self.runs, self.recorder)
         self._ticks_done = 0
         self._guid_done = 0  # guidance ticks flown in the current decision period
         self._commands: dict[int, Command] = {}  # glider index -> command set from outside
@@ -246,6 +245,7 @@ class Mission:
         if self._result is None:
             self.start()
             self.separation.close()
+            self.faults.close(self.t_s)
             self._result = mission_result(self, time.perf_counter() - self._wall0)
         return self._result
 
@@ -309,17 +309,17 @@ class Mission:
         return best
 
     def _end_flights(self, gr: GliderRun, t_s: float) -> None:
-        """A diverged FDM or an injected fault ends a glider's flight."""
-        rec, gid = self.recorder, gr.id
+        """A diverged FDM ends a glider's flight; its faults start and end, and one that
+        retires it ends its flight."""
         if gr.status == "ok" and not self.loop.active[gr.index]:
             exc: FDMDivergedError = self.loop.diverged[gr.index]
             gr.status, gr.ended_at_s = "diverged", exc.t_s
-            rec.event(exc.t_s, gid, "fault", reason=str(exc))
-        fault = self._faults.get(gid)
-        if gr.status == "ok" and fault is not None and t_s >= fault.at_s:
-            gr.status, gr.ended_at_s = "lost", t_s
+            self.recorder.event(exc.t_s, gr.id, "fault", reason=str(exc))
+            self.faults.flight_ended(gr)
+        retiring = self.faults.update(gr, t_s)
+        if retiring is not None:
+            gr.status, gr.ended_at_s = retiring.kind.name, t_s
             self.loop.retire_quietly(gr.index)
-            rec.event(t_s, gid, "fault", reason=f"{fault.kind}: {fault.reason}")
 
     def _decide_all(self, t_s: float, dt_s: float) -> None:
         snapshot = self._snapshot_due(t_s)
@@ -362,6 +362,7 @@ class Mission:
         if pilot.state is SoarState.MISSION_ENDED:
             gr.status, gr.ended_at_s = "battery_reserve", t_s
             self.loop.retire_quietly(gr.index)
+            self.faults.flight_ended(gr)
 
     def _telemetry_row(self, gr: GliderRun, s, t_s: float, footprint_m: float) -> TelemetryRow:
         """One glider's telemetry row: its state ``s`` now, its pilot's flight state, the
@@ -461,6 +462,8 @@ class Mission:
         component (relays included); returns the number of lift messages delivered."""
         sensed = [gr.sensor.sense(st) for gr, st in zip(live, states, strict=True)]
         reports = [gr.pilot.broadcast(s) for gr, s in zip(live, sensed, strict=True)]
+        if self.faults.links:
+            return self._deliver_faulty(live, reports, labels, t_s)
         lift_messages = 0
         for i, gr in enumerate(live):
             peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
@@ -476,4 +479,44 @@ class Mission:
                 items = gr.pilot.take_mission_outbox()
                 for other in peers:
                     other.pilot.receive_mission(items, gr.id)
+        return lift_messages
+
+    def _deliver_faulty(self, live: list[GliderRun], reports, labels, t_s: float) -> int:
+        """:meth:`_deliver` with radio faults: each message (a report, a lift feature, a
+        batch of mission items) from one glider to one peer is lost when the link of either
+        end drops it (both ends asked, sender first, in the gliders' order); every glider
+        counts what it sent, what of it was delivered and what it heard."""
+        links = self.faults.links
+
+        def through(sender: GliderRun, receiver: GliderRun) -> bool:
+            lost = [link.drops() for link in links.get(sender.id, ())]
+            lost += [link.drops() for link in links.get(receiver.id, ())]
+            sender.radio.sent += 1
+            if any(lost):
+                return False
+            sender.radio.delivered += 1
+            receiver.radio.heard += 1
+            return True
+
+        shares = self.strategy.shares
+        lift_messages = 0
+        for i, gr in enumerate(live):
+            peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
+            heard = [
+                reports[j]
+                for j, o in enumerate(live)
+                if j != i and labels[j] == labels[i] and through(o, gr)
+            ]
+            gr.pilot.receive_traffic(heard)
+            if MessageKind.LIFT in shares:
+                for feature in gr.pilot.take_outbox():
+                    for other in peers:
+                        if through(gr, other):
+                            other.pilot.receive_lift(feature, t_s, gr.id)
+                            lift_messages += 1
+            if shares & {MessageKind.TARGET, MessageKind.FOOTPRINT}:
+                items = gr.pilot.take_mission_outbox()
+                for other in peers if items else ():  # an empty batch is no message
+                    if through(gr, other):
+                        other.pilot.receive_mission(items, gr.id)
         return lift_messages

@@ -81,7 +81,7 @@ def mission_result(m: Mission, wall_s: float) -> MissionResult:
     gliders = tuple(glider_summary(gr, tel, so.w_c_min_mps, dt_s) for gr in m.runs)
     statuses = {g.status for g in gliders}
     summary = Summary(
-        status="degraded" if {"diverged", "lost"} & statuses else "ok",
+        status="degraded" if "diverged" in statuses or m.faults.struck else "ok",
         scenario=m.scenario.name,
         strategy=m.scenario.strategy,
         reads_truth=m.strategy.lift_source is LiftSource.TRUTH,
@@ -101,5 +101,6 @@ def mission_result(m: Mission, wall_s: float) -> MissionResult:
         updrafts_exploited=len(set().union(*(gr.updrafts_exploited for gr in m.runs))),
         constraints=m.constraints.summary(m.separation, m.zone_monitor),
         gliders=gliders,
+        faults=m.faults.summaries(),
     )
     return MissionResult(m.scenario, frames, summary)

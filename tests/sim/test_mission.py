@@ -445,6 +445,10 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
     assert r.summary.status == "degraded"
     ev = r.frames["events"]
     assert ((ev.kind == "fault") & (ev.glider_id == 1) & ev.reason.str.contains("radio")).any()
+    end = ev[(ev.kind == "fault_end") & (ev.glider_id == 1)]
+    assert end.t_s.tolist() == [pytest.approx(90.0)] and "retired" in end.reason.iloc[0]
+    (entry,) = r.summary.faults
+    assert (entry.glider, entry.kind, entry.started_s) == (1, "lost", pytest.approx(90.0))
     leaders = ev[ev.kind == "leader"]
     assert leaders.glider_id.iloc[0] == 1 and leaders.glider_id.iloc[-1] != 1
     assert 1 not in m.manager.assignments
