@@ -45,7 +45,12 @@ from skysurf.sim.build import (
 from skysurf.sim.faults import FaultSchedule
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.manager_adapter import ManagerAdapter
-from skysurf.sim.monitors import ConstraintMonitor, SeparationMonitor, ZoneMonitor
+from skysurf.sim.monitors import (
+    ConstraintMonitor,
+    GroundMonitor,
+    SeparationMonitor,
+    ZoneMonitor,
+)
 from skysurf.sim.recorder import Recorder
 from skysurf.sim.result import MissionResult, mission_result
 from skysurf.world.nofly import NoFlyZones
@@ -134,12 +139,15 @@ class Mission:
         )
 
     def _build_monitors(self) -> None:
-        """Separation and zones (guidance rate) and the constraints (decision rate)."""
+        """Separation, zones and the ground (guidance rate), the constraints (decision rate)."""
         self.separation = SeparationMonitor(self.scenario.soaring.r_safe_m, self.recorder)
         self.zone_monitor = ZoneMonitor(
             self.zones.union if len(self.zones) else None,
             1.0 / self.rates.guidance_hz,
             self.recorder,
+        )
+        self.ground_monitor = GroundMonitor(
+            self.origin.alt_m, 1.0 / self.rates.guidance_hz, self.recorder
         )
         bank_max = self.runs[0].glider.metadata.limits.bank_max_deg
         self.constraints = ConstraintMonitor(math.radians(bank_max))
@@ -265,6 +273,7 @@ class Mission:
         pts = [(i, p) for i, p in enumerate(self._where) if p is not None and active[i]]
         self.zone_monitor.observe(pts, t_s)
         self.separation.observe(pts, t_s)
+        self.ground_monitor.observe(pts, t_s)
 
     def _decision_tick(self, t_s: float, dt_s: float) -> None:
         self._decide_all(t_s, dt_s)

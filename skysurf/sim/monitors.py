@@ -1,8 +1,8 @@
-"""Typed monitors of a flown mission: separation, no-fly zones and the mission's constraints.
+"""Typed monitors of a flown mission: separation, no-fly zones, the ground and the constraints.
 
 They read the truth (true positions, the FDM's rates), never a brain, and only record: the
 events they log and the counts the summary reports. Separation and zones are watched at the
-guidance rate, the constraints at every decision tick.
+guidance rate (so is the ground), the constraints at every decision tick.
 """
 
 from __future__ import annotations
@@ -18,9 +18,21 @@ from skysurf.sensors import radio
 from skysurf.spatial import INDEX_FROM, pairs_within
 from skysurf.units import G_MPS2
 
-__all__ = ["ConstraintMonitor", "SeparationMonitor", "ZoneMonitor"]
+__all__ = [
+    "GROUND_CONTACT_M",
+    "ConstraintMonitor",
+    "GroundMonitor",
+    "SeparationMonitor",
+    "ZoneMonitor",
+]
 
 Point3 = tuple[float, float, float]
+
+GROUND_CONTACT_M = 1.0
+"""Height of the CG above the flat ground (m) at or below which a glider is at the ground: a
+skid or a wing tip touches or is about to (the Phoenix's skids sit 0.06 m below its CG, its
+wing tips 1.2 m out). JSBSim's contacts keep a glider from sinking through the terrain, so a
+glider flown into the ground shows here, or diverges on the impact right after."""
 
 
 def _widened(radius_m: float) -> float:
@@ -115,6 +127,32 @@ class ZoneMonitor:
                     self.recorder.event(t_s, i + 1, "no_fly", reason="entered a no-fly zone")
             else:
                 self._inside.discard(i)
+
+
+@dataclass
+class GroundMonitor:
+    """A 'ground' event each time a glider comes down to the ground (its CG within
+    `GROUND_CONTACT_M` of `ground_m`), and the glider-seconds spent there."""
+
+    ground_m: float  # the flat ground's altitude (region.ground_alt_m; JSBSim's terrain)
+    dt_s: float  # the time one observation stands for (1 / guidance_hz)
+    recorder: object
+    glider_s: float = 0.0
+    _down: set[int] = field(default_factory=set)
+
+    def observe(self, pts: Sequence[tuple[int, Point3]], t_s: float) -> None:
+        floor = self.ground_m + GROUND_CONTACT_M
+        for i, p in pts:
+            if p[2] <= floor or not math.isfinite(p[2]):
+                self.glider_s += self.dt_s
+                if i not in self._down:
+                    self._down.add(i)
+                    height = p[2] - self.ground_m
+                    self.recorder.event(
+                        t_s, i + 1, "ground", reason=f"at the ground ({height:.2f} m above it)"
+                    )
+            else:
+                self._down.discard(i)
 
 
 @dataclass
