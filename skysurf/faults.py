@@ -290,7 +290,77 @@ class RadioLossFault:
         return LossyLink(strike, rng)
 
 
+# ---- the FDM's faults (properties of the airframe's Systems/faults.xml and battery.xml) ----
+
+_SURFACE_POS = {
+    "aileron": "fcs/left-aileron-pos-rad",
+    "elevator": "fcs/elevator-pos-rad",
+    "rudder": "fcs/rudder-pos-rad",
+}
+"""Each surface's deflection as its servo holds it now (the held one of a stuck surface)."""
+
+
+@dataclass(frozen=True)
+class MotorFailureFault:
+    """The motor dies: the airframe's throttle gate (Systems/faults.xml) closes."""
+
+    name: str = "motor_failure"
+    layer: FaultLayer = FaultLayer.FDM
+    retires: bool = False
+    summary: str = "the motor fails: faults/motor/failed gates the throttle to 0 inside JSBSim"
+    value: FaultValue | None = None
+    surfaces: tuple[str, ...] = ()
+
+    def set_fdm(self, fdm: Any, strike: Strike, on: bool) -> None:
+        fdm.set("faults/motor/failed", 1.0 if on else 0.0)
+
+
+@dataclass(frozen=True)
+class BatteryFadeFault:
+    """A fraction of the battery's capacity is gone (a cold or a damaged pack)."""
+
+    name: str = "battery_fade"
+    layer: FaultLayer = FaultLayer.FDM
+    retires: bool = False
+    summary: str = "the fraction value of the battery's capacity is gone (battery.xml)"
+    value: FaultValue | None = FaultValue("1", 0.0, 0.99, "the fraction lost", low_open=True)
+    surfaces: tuple[str, ...] = ()
+
+    def set_fdm(self, fdm: Any, strike: Strike, on: bool) -> None:
+        fdm.set("electrical/battery/capacity-lost-frac", strike.value if on else 0.0)
+
+
+@dataclass(frozen=True)
+class ActuatorStuckFault:
+    """A control surface's servo holds one deflection whatever the autopilot commands."""
+
+    name: str = "actuator_stuck"
+    layer: FaultLayer = FaultLayer.FDM
+    retires: bool = False
+    summary: str = (
+        "the surface's servo holds value deg (unset: its deflection at the onset) in the FCS"
+    )
+    value: FaultValue | None = FaultValue(
+        "deg", -25.0, 25.0, "the held deflection; unset: where it is at the onset", required=False
+    )
+    surfaces: tuple[str, ...] = tuple(_SURFACE_POS)
+
+    def set_fdm(self, fdm: Any, strike: Strike, on: bool) -> None:
+        surface = strike.spec.surface
+        if on:
+            held = (
+                math.radians(strike.value)
+                if strike.value is not None
+                else fdm.get(_SURFACE_POS[surface])
+            )
+            fdm.set(f"faults/{surface}/stuck-rad", held)
+        fdm.set(f"faults/{surface}/stuck", 1.0 if on else 0.0)
+
+
 for _kind in (
+    MotorFailureFault(),
+    BatteryFadeFault(),
+    ActuatorStuckFault(),
     VarioBiasFault(),
     VarioNoiseFault(),
     GpsNoiseFault(),

@@ -194,12 +194,14 @@
   <system file="ap_roll"/>
   <system file="ap_yaw"/>
   <system file="battery"/>
+  <system file="faults"/>
 
   <flight_control name="phoenix2400-fcs">
     <!-- Pilot (fcs/*-cmd-norm) and autopilot (ap/*-cmd-norm) commands are summed,
          clipped, scaled to surface angles and passed through a first-order servo
          lag. [est] surfaces +-20 deg (elevator, ailerons), +-25 deg (rudder), servo
-         bandwidth 25 rad/s, rate limit 300 deg/s. -->
+         bandwidth 25 rad/s, rate limit 300 deg/s. A stuck surface (Systems/faults.xml)
+         switches its servo's input to the held deflection. -->
     <property value="0"> ap/elevator-cmd-norm </property>
     <property value="0"> ap/aileron-cmd-norm </property>
     <property value="0"> ap/rudder-cmd-norm </property>
@@ -216,8 +218,12 @@
         <input> fcs/pitch-sum </input>
         <range> <min> -0.349 </min> <max> 0.349 </max> </range>
       </aerosurface_scale>
+      <switch name="fcs/elevator-fault-gate">
+        <default value="fcs/elevator-cmd-rad"/>
+        <test value="faults/elevator/stuck-rad"> faults/elevator/stuck == 1 </test>
+      </switch>
       <actuator name="fcs/elevator-actuator">
-        <input> fcs/elevator-cmd-rad </input>
+        <input> fcs/elevator-fault-gate </input>
         <lag> 25 </lag>
         <rate_limit> 5.24 </rate_limit>
         <clipto> <min> -0.349 </min> <max> 0.349 </max> </clipto>
@@ -241,8 +247,12 @@
         <input> fcs/roll-sum </input>
         <range> <min> -0.349 </min> <max> 0.349 </max> </range>
       </aerosurface_scale>
+      <switch name="fcs/aileron-fault-gate">
+        <default value="fcs/aileron-cmd-rad"/>
+        <test value="faults/aileron/stuck-rad"> faults/aileron/stuck == 1 </test>
+      </switch>
       <actuator name="fcs/aileron-actuator">
-        <input> fcs/aileron-cmd-rad </input>
+        <input> fcs/aileron-fault-gate </input>
         <lag> 25 </lag>
         <rate_limit> 5.24 </rate_limit>
         <clipto> <min> -0.349 </min> <max> 0.349 </max> </clipto>
@@ -271,8 +281,12 @@
         <input> fcs/yaw-sum </input>
         <range> <min> -0.436 </min> <max> 0.436 </max> </range>
       </aerosurface_scale>
+      <switch name="fcs/rudder-fault-gate">
+        <default value="fcs/rudder-cmd-rad"/>
+        <test value="faults/rudder/stuck-rad"> faults/rudder/stuck == 1 </test>
+      </switch>
       <actuator name="fcs/rudder-actuator">
-        <input> fcs/rudder-cmd-rad </input>
+        <input> fcs/rudder-fault-gate </input>
         <lag> 25 </lag>
         <rate_limit> 5.24 </rate_limit>
         <clipto> <min> -0.436 </min> <max> 0.436 </max> </clipto>
@@ -289,7 +303,8 @@
       <!-- The applied throttle is kept in its own property: FGFCS resets
            fcs/throttle-pos-norm to the command at the start of every pass, and the
            battery system (which runs before this channel) must read what the
-           motor really received on the previous pass. An empty battery cuts the motor. -->
+           motor really received on the previous pass. An empty battery or a failed motor
+           (Systems/faults.xml) cuts the motor. -->
       <summer name="fcs/throttle-sum">
         <input> fcs/throttle-cmd-norm </input>
         <input> ap/throttle-cmd-norm </input>
@@ -300,6 +315,7 @@
           <product>
             <property> fcs/throttle-sum </property>
             <property> electrical/battery/available </property>
+            <property> faults/motor/gate </property>
           </product>
         </function>
         <output> fcs/throttle-applied-norm </output>

@@ -53,6 +53,8 @@ class FaultSchedule:
                 ):
                     models.insert(0, ideal_vario(scenario, gid))
                 gr.sensor = StateSensor([*models, model])
+            elif s.kind.layer is FaultLayer.FDM:  # off: checks the airframe has its inputs
+                s.kind.set_fdm(runs[gid - 1].glider, s, False)
             elif s.kind.layer is FaultLayer.RADIO:
                 self.links[gid].append(s.kind.link(s, stream(scenario.seed, key)))
 

@@ -10,7 +10,10 @@
   Overridable constants (set by the airframe or by skysurf from the airframe metadata):
     electrical/battery/capacity-wh      usable pack energy [Wh] (default 50)
     electrical/battery/volts            pack voltage, equal to the motor's maxvolts [V]
+  Fault input (written by skysurf's battery_fade fault; 0 = none):
+    electrical/battery/capacity-lost-frac  fraction of the capacity gone [0-1)
   Outputs:
+    electrical/battery/capacity-left-wh capacity * (1 - capacity-lost-frac) [Wh]
     electrical/battery/power-w          electrical power V * throttle * I [W]
     electrical/battery/energy-used-wh   energy drawn since the start [Wh]
     electrical/battery/soc              state of charge [0-1]
@@ -32,6 +35,7 @@
   <property value="50.0"> electrical/battery/capacity-wh </property>
   <property value="11.1"> electrical/battery/volts </property>
   <property value="1"> electrical/battery/available </property>
+  <property value="0"> electrical/battery/capacity-lost-frac </property>
   <property value="0"> fcs/throttle-applied-norm </property>
 
   <channel name="battery">
@@ -54,6 +58,18 @@
       <c1> 2.7777777777777776e-04 </c1>
       <output> electrical/battery/energy-used-wh </output>
     </integrator>
+    <fcs_function name="electrical/battery/capacity-left">
+      <function>
+        <product>
+          <property> electrical/battery/capacity-wh </property>
+          <difference>
+            <value> 1 </value>
+            <property> electrical/battery/capacity-lost-frac </property>
+          </difference>
+        </product>
+      </function>
+      <output> electrical/battery/capacity-left-wh </output>
+    </fcs_function>
     <fcs_function name="electrical/battery/state-of-charge">
       <function>
         <max>
@@ -62,7 +78,7 @@
             <value> 1 </value>
             <quotient>
               <property> electrical/battery/energy-used-wh </property>
-              <property> electrical/battery/capacity-wh </property>
+              <property> electrical/battery/capacity-left-wh </property>
             </quotient>
           </difference>
         </max>
