@@ -149,6 +149,9 @@ class Pilot:
         # decides and keeps its maps and messages, but plans no hops and commands nothing
         self.flies = True
         self._alt_history: deque[float] = deque(maxlen=int(cfg.thresholds.weak_window_s) + 1)
+        # the motor's health as the brain judges it: failed once a powered climb gave no
+        # climb over a whole weak-lift window (it is never told; it stays failed)
+        self.motor_failed = False
         self._orbit: Orbit | None = None
         self._target_feature: int | None = None  # the lift map feature flown to or circled
         self._core_radius_m = cfg.thermal_radius_guess_m
@@ -448,6 +451,8 @@ class Pilot:
         climb, full = self._climb_avg()
         in_state = s.t_s - self.state_since_s
         full = full and in_state >= self.cfg.thresholds.weak_window_s
+        if self.state is SoarState.ENGINE and full and climb <= 0.0:
+            self.motor_failed = True
         orbit_done = self._orbit is not None and self._orbit.complete
         dist, at = self._mapped_lift(s)
         gain = 0.0
@@ -486,6 +491,7 @@ class Pilot:
             crowded=is_crowded,
             must_yield=yields,
             zone_near=self._circle_reaches_zone(s.x_m, s.y_m, self._core_radius_m),
+            motor_failed=self.motor_failed,
         )
 
     def _circle_reaches_zone(self, x_m: float, y_m: float, core_radius_m: float) -> bool:

@@ -39,6 +39,7 @@ class Situation:
     crowded: bool = False  # another glider circles here within the stacking band
     must_yield: bool = False  # circling with an earlier glider too close above or below
     zone_near: bool = False  # the circle would come within the margin of a no-fly zone
+    motor_failed: bool = False  # the brain's verdict: its motor gave no climb (it stays so)
 
 
 def lift_needed(s: Situation, th: Thresholds) -> bool:
@@ -65,12 +66,18 @@ def rule_safety(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
 
 
 def rule_floor(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
-    """Engine from Z_min to Z with hysteresis (Alg. 1 lines for <engine>)."""
+    """Engine from Z_min to Z with hysteresis (Alg. 1 lines for <engine>); a motor that gave
+    no climb is failed: the glider leaves the engine and never starts it again."""
     if s.state is SoarState.ENGINE:
+        if s.motor_failed:
+            return resume, (
+                f"motor failed: no climb on the motor ({s.climb_avg_mps:+.2f} m/s over "
+                f"{th.weak_window_s:.0f} s)"
+            )
         if s.alt_m >= th.z_m:
             return resume, f"reached Z ({th.z_m:.0f} m): motor off"
         return None
-    if s.alt_m <= th.z_min_m:
+    if s.alt_m <= th.z_min_m and not s.motor_failed:
         climbing = s.state in SOARING and s.climb_window_full and s.climb_avg_mps > 0.2
         if not climbing:
             return SoarState.ENGINE, f"altitude {s.alt_m:.0f} m at Z_min ({th.z_min_m:.0f} m)"

@@ -29,7 +29,7 @@ class GliderSummary:
     """One glider's figures at the end of the run."""
 
     id: int
-    status: str  # ok, battery_reserve, diverged, lost
+    status: str  # ok, battery_reserve, diverged, or a fault's: lost, motor_failed, degraded_control
     ended_at_s: float | None
     airborne_s: float
     thermal_climb_s: float

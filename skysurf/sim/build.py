@@ -31,6 +31,7 @@ from skysurf.planning.hwh import HwHConfig, ZoneMap
 from skysurf.seeds import jsbsim_seed, stream
 from skysurf.sensors.sensed import StateSensor
 from skysurf.sensors.vario_model import VarioInstrument, VarioSpec
+from skysurf.sim.health import ControlWatch
 from skysurf.world.targets import Target, TargetSpawnConfig, spawn_targets
 from skysurf.world.thermals import Thermal, spawn_source_thermals, spawn_thermals
 
@@ -92,6 +93,7 @@ class GliderRun:
     tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
     sensor: StateSensor = field(default_factory=StateSensor)  # truth -> the brain's view
     radio: RadioCounts = field(default_factory=lambda: RadioCounts())  # with radio faults
+    control: ControlWatch | None = None  # the on-board roll-tracking check (skysurf.sim.health)
 
     @property
     def id(self) -> int:
@@ -268,7 +270,27 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
     if ctx.start_gains:
         ap.set_gains(ctx.start_gains)
     pilot = build_pilot(ctx, i, g.metadata)
-    return GliderRun(i, g, ap, pilot, tuner=_tuner(sc, name), sensor=glider_sensor(sc, name))
+    return GliderRun(
+        i,
+        g,
+        ap,
+        pilot,
+        tuner=_tuner(sc, name),
+        sensor=glider_sensor(sc, name),
+        control=_control_watch(g),
+    )
+
+
+def _control_watch(g: Glider) -> ControlWatch | None:
+    """The roll-tracking check, where the inner loop publishes its bank command (the pid
+    loop's ap/bank-cmd-rad); None for one that does not."""
+    from skysurf.errors import AirframeError
+
+    try:
+        g.property_node("ap/bank-cmd-rad")
+    except AirframeError:
+        return None
+    return ControlWatch()
 
 
 def glider_sensor(sc, name: str) -> StateSensor:

@@ -46,6 +46,7 @@ from skysurf.sim.faults import FaultSchedule
 from skysurf.sim.flight import FlightLoop
 from skysurf.sim.manager_adapter import ManagerAdapter
 from skysurf.sim.monitors import (
+    GROUND_CONTACT_M,
     ConstraintMonitor,
     GroundMonitor,
     SeparationMonitor,
@@ -325,10 +326,34 @@ class Mission:
             gr.status, gr.ended_at_s = "diverged", exc.t_s
             self.recorder.event(exc.t_s, gr.id, "fault", reason=str(exc))
             self.faults.flight_ended(gr)
+        where = self._where[gr.index]
+        down = where is not None and where[2] <= self.origin.alt_m + GROUND_CONTACT_M
+        if gr.status == "ok" and gr.pilot.motor_failed and down:
+            # a glider whose brain judged its motor failed lived on its height and on
+            # thermals: its flight ends at the ground (any other glider there slides on, as
+            # the ground monitor reports)
+            gr.status, gr.ended_at_s = "motor_failed", t_s
+            self.loop.retire_quietly(gr.index)
+            self.faults.flight_ended(gr)
         retiring = self.faults.update(gr, t_s)
         if retiring is not None:
             gr.status, gr.ended_at_s = retiring.kind.name, t_s
             self.loop.retire_quietly(gr.index)
+        if gr.status == "ok" and gr.control is not None:
+            bank_cmd = gr.glider.get("ap/bank-cmd-rad")
+            if gr.control.update(t_s, bank_cmd, gr.sensed().roll_rad):
+                gr.status, gr.ended_at_s = "degraded_control", t_s
+                self.loop.retire_quietly(gr.index)
+                self.recorder.event(
+                    t_s,
+                    gr.id,
+                    "control_lost",
+                    reason=(
+                        f"bank error above {math.degrees(gr.control.error_limit_rad):.0f} deg"
+                        f" for {gr.control.hold_s:.0f} s (since {gr.control.since_s:.0f} s)"
+                    ),
+                )
+                self.faults.flight_ended(gr)
 
     def _decide_all(self, t_s: float, dt_s: float) -> None:
         snapshot = self._snapshot_due(t_s)
