@@ -135,14 +135,23 @@ def registered_name(registry: Registry, name: str) -> str:
 
 _Vertices = tuple[tuple[float, float], ...]
 
+LOCAL_FRAME_LIMIT_M = 1.0e6
+"""How far from the origin a polygon's vertex may lie (m): the local frame is a flat tangent
+plane of the earth, no map of it beyond 1000 km (and geometry of 1e308 m overflows)."""
+
 
 def _simple_polygon(pts: _Vertices) -> _Vertices:
     """A simple polygon with area, kept open (a closed ring written out loses its last point,
-    so equal polygons compare equal)."""
+    so equal polygons compare equal), within `LOCAL_FRAME_LIMIT_M` of the origin."""
     if len(pts) >= 2 and pts[0] == pts[-1]:
         pts = pts[:-1]
     if len(pts) < 3:
         raise ValueError(f"needs at least 3 vertices, got {len(pts)}")
+    far = next((p for p in pts if max(abs(p[0]), abs(p[1])) > LOCAL_FRAME_LIMIT_M), None)
+    if far is not None:
+        raise ValueError(
+            f"vertex ({far[0]:g}, {far[1]:g}) lies beyond {LOCAL_FRAME_LIMIT_M:g} m of the origin"
+        )
     poly = Polygon(pts)
     if not poly.is_valid:
         raise ValueError(f"not a simple polygon: {explain_validity(poly)}")
