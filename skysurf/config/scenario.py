@@ -102,6 +102,10 @@ PAPER_TARGET_RATE_PER_KM2_H = 7.892
 PAPER_SIDE_M = 6000.0
 _PAPER_SQUARE = ((0.0, 0.0), (PAPER_SIDE_M, 0.0), (PAPER_SIDE_M, PAPER_SIDE_M), (0.0, PAPER_SIDE_M))
 
+MAX_GLIDERS = 1000
+"""The largest fleet a scenario may ask for: each glider is a JSBSim FDM of its own, and
+checking the starts grows with the fleet (a count of 10**30 hung the loader)."""
+
 DEFAULT_START_INSET_M = 200.0
 """Default starts lie this far inside the RoI's southern edge."""
 
@@ -282,7 +286,8 @@ class GlidersConfig(_Section):
     """[gliders]: fleet size, start altitude, optional explicit starts, how unmanaged gliders
     pick their first pattern, and the sweep edge rule."""
 
-    count: Int = Field(4, ge=1)  # fleet size (any: pairings go through skysurf.spatial)
+    # fleet size (pairings go through skysurf.spatial)
+    count: Int = Field(4, ge=1, le=MAX_GLIDERS)
     start_alt_m: Float = 500.0  # start altitude of every glider without its own
     # explicit starts, one per glider (at least count); unset: spread along the RoI's south
     start: tuple[StartSpec, ...] | None = None
