@@ -106,6 +106,10 @@ MAX_GLIDERS = 1000
 """The largest fleet a scenario may ask for: each glider is a JSBSim FDM of its own, and
 checking the starts grows with the fleet (a count of 10**30 hung the loader)."""
 
+MAX_DURATION_H = 10_000.0
+"""The longest mission a scenario may ask for (more than a year): 1e308 h made the mission's
+seconds infinite and its tick count an OverflowError."""
+
 DEFAULT_START_INSET_M = 200.0
 """Default starts lie this far inside the RoI's southern edge."""
 
@@ -669,7 +673,7 @@ class Scenario(_Section):
     description: Str = ""  # one line about the scenario, for people
     # the seed every random stream of a run derives from (the world, each glider, planners)
     seed: Int = Field(1, ge=0)
-    duration_h: Float = Field(6.0, gt=0.0)  # mission length in hours
+    duration_h: Float = Field(6.0, gt=0.0, le=MAX_DURATION_H)  # mission length in hours
     # a name in skysurf.cooperation.strategies.STRATEGIES (plug-ins included)
     strategy: Str = "non-cooperative"
     region: RegionConfig = RegionConfig()
