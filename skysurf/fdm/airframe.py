@@ -162,6 +162,10 @@ def load_metadata(path: Path) -> AirframeMetadata:
         raise AirframeError(path, "not found; an airframe folder states its [guidance] here")
     try:
         data = tomllib.loads(path.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise AirframeError(path, "not a UTF-8 text file") from None
+    except OSError as exc:
+        raise AirframeError(path, f"cannot read the file: {exc.strerror or exc}") from None
     except tomllib.TOMLDecodeError as exc:
         raise AirframeError(path, f"malformed TOML: {exc}") from None
     try:
