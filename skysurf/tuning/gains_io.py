@@ -78,6 +78,10 @@ def load_gains(path: str | Path) -> dict[str, float]:
         raise InputError(p, "gains file not found")
     try:
         data = tomllib.loads(p.read_text(encoding="utf-8"))
+    except UnicodeDecodeError:
+        raise InputError(p, "not a UTF-8 text file") from None
+    except OSError as exc:
+        raise InputError(p, f"cannot read the file: {exc.strerror or exc}") from None
     except tomllib.TOMLDecodeError as exc:
         raise InputError(p, f"malformed TOML: {exc}") from None
     return parse_gains(data, p)
