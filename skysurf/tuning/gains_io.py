@@ -52,12 +52,16 @@ def parse_gains(data: Mapping, path: str | Path) -> dict[str, float]:
     if unknown:
         raise InputError(path, "unknown table (expected [autopilot.gains])", key=sorted(unknown)[0])
     table = data.get("autopilot", {})
+    if not isinstance(table, Mapping):
+        raise InputError(path, "must be a table (expected [autopilot.gains])", key="autopilot")
     if set(table) - {"gains"}:
         key = "autopilot." + sorted(set(table) - {"gains"})[0]
         raise InputError(path, "unknown key (expected [autopilot.gains])", key=key)
     gains = table.get("gains")
     if not isinstance(gains, Mapping) or not gains:
-        raise InputError(path, "no gains (expected a non-empty [autopilot.gains] table)")
+        raise InputError(
+            path, "no gains (expected a non-empty [autopilot.gains] table)", key="autopilot.gains"
+        )
     out: dict[str, float] = {}
     for name, value in gains.items():
         key = f"autopilot.gains.{name}"
