@@ -31,7 +31,8 @@ def bundled_aircraft_dir() -> Path:
 
 
 class _Frozen(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # NaN and the infinities are refused: an infinite battery or airspeed limit is no airframe
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class AirframeInfo(_Frozen):
