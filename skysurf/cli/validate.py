@@ -1,5 +1,5 @@
-"""`skysurf validate`: check a scenario file, and the overrides `run` would apply, without
-flying it."""
+"""`skysurf validate`: check a scenario file, the overrides `run` would apply, and the airframe
+folder and gains file it names, without flying it."""
 
 from __future__ import annotations
 
@@ -23,7 +23,8 @@ def register(sub) -> None:
 
 
 def cmd(args: argparse.Namespace) -> int:
-    scenario, _ = load(args)
+    scenario, path = load(args)
+    check_files(scenario, path)
     if args.json:
         say_json(scenario.model_dump(mode="json"))
         return 0
@@ -32,3 +33,16 @@ def cmd(args: argparse.Namespace) -> int:
         f"{scenario.duration_h:g} h, strategy {scenario.strategy}, seed {scenario.seed})"
     )
     return 0
+
+
+def check_files(scenario, path) -> None:
+    """Read what `run` reads before JSBSim starts: the airframe folder (its XML files and
+    airframe.toml) and the gains file, if any; each bad one is an InputError naming it."""
+    from skysurf.config.loader import resolve_aircraft_folder, resolve_gains_file
+    from skysurf.fdm.airframe import resolve_airframe
+    from skysurf.tuning.gains_io import load_gains
+
+    resolve_airframe(resolve_aircraft_folder(scenario, path))
+    gains = resolve_gains_file(scenario, path)
+    if gains is not None:
+        load_gains(gains)
