@@ -1,6 +1,7 @@
 """One CLI convention, through the CLI: ranges, the overwrite rule, deprecations, unknown
 names, one-line errors (exit 2). Most cases stop before anything flies, so they call the
-`skysurf` entry point in this process (`inproc`); the ones that fly start the command."""
+`skysurf` entry point in this process (`inproc`, tests/cli/conftest.py); the ones that fly
+start the command."""
 
 from __future__ import annotations
 
@@ -28,29 +29,6 @@ def cli(*args: str, cwd=None) -> subprocess.CompletedProcess:
         timeout=600,
         cwd=cwd,
     )
-
-
-@pytest.fixture
-def inproc(capsys, monkeypatch):
-    """`skysurf ARGS` through `skysurf.cli.main` in this process (native stdout left alone),
-    answered like a finished subprocess."""
-    import skysurf.cli
-
-    monkeypatch.setattr(skysurf.cli, "divert_native_stdout", lambda: None)
-    monkeypatch.setattr(skysurf.cli.signal, "signal", lambda *a: None)
-
-    def run(*args: str, cwd=None) -> subprocess.CompletedProcess:
-        if cwd is not None:
-            monkeypatch.chdir(cwd)
-        capsys.readouterr()
-        try:
-            code = skysurf.cli.main(list(args))
-        except SystemExit as exc:  # argparse
-            code = exc.code
-        out = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out.out, out.err)
-
-    return run
 
 
 def one_error_line(r: subprocess.CompletedProcess, *words: str) -> str:

@@ -95,8 +95,15 @@ def test_unknown_strategy_is_a_clean_error(tmp_path):
     assert "proposed-rho1" in r.stderr  # it lists the names that exist
 
 
-def test_validate_accepts_every_bundled_scenario():
-    for path in sorted(bundled_scenarios_dir().glob("*.toml")):
-        r = cli("validate", str(path))
-        assert r.returncode == 0, r.stderr
-        assert "ok" in r.stdout
+def test_validate_accepts_every_bundled_scenario(inproc):
+    """Every bundled scenario through the entry point in this process; one through a real
+    process too (a process per scenario cost 0.6 s each)."""
+    paths = sorted(bundled_scenarios_dir().glob("*.toml"))
+    assert len(paths) > 10
+    for path in paths:
+        r = inproc("validate", str(path))
+        assert r.returncode == 0, (path, r.stderr)
+        assert f"{path}: ok" in r.stdout
+    r = cli("validate", str(paths[0]))
+    assert r.returncode == 0, r.stderr
+    assert f"{paths[0]}: ok" in r.stdout

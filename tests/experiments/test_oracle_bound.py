@@ -1,15 +1,16 @@
 """The oracle is the bound: on a short campaign no other strategy uses lift better.
 
 What the oracle bounds is lift use, so the test compares what lift use buys: thermal-climb
-minutes (more is better) and motor minutes (less is better) per glider, mean over seeds, for
-every strategy against the oracle flying the same gliders in the same worlds
-(scenarios/quick.toml: 2 km x 2 km at the paper's densities, 15 min, 2 gliders, seeds 1
-and 3: 14 runs). Targets are not bounded by it: circling covers less ground.
+minutes (more is better) and motor minutes (less is better) per glider, for every strategy
+against the oracle flying the same gliders in the same world (scenarios/quick.toml: 2 km x 2 km
+at the paper's densities, 15 min, 2 gliders, seed 3: 7 runs). Targets are not bounded by it:
+circling covers less ground.
 
-Seed 2 is left out: in its 15 min nobody climbs, the oracle included (0 min each, and the
-oracle's motor equals the others'), so it tests nothing about lift use and cost a third of
-the test (measured at the commit that dropped it: the oracle climbed 5.3 and 7.6 min on
-seeds 1 and 3, every other strategy at most 1.0).
+One seed, the one with the most lift to use, keeps the test's cost down (issue "One house": CI
+near 5 min). Measured at the commit that cut seed 1: on seed 3 the oracle climbed 7.6 min and
+used no motor, every other strategy climbed at most 0.2 min and used at least 0.8 min of motor;
+seed 1 gave the same verdict (oracle 5.3 min, the others at most 1.0). Seed 2 tests nothing:
+in its 15 min nobody climbs, the oracle included.
 """
 
 from __future__ import annotations
@@ -34,7 +35,7 @@ QUICK = Path(__file__).resolve().parents[2] / "scenarios" / "quick.toml"
 def per_strategy(tmp_path_factory):
     out = tmp_path_factory.mktemp("oracle") / "c"
     spec = CampaignSpec(
-        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds("1,3"), 0.25, out
+        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds("3"), 0.25, out
     )
     result = run_campaign(spec, executor="process", workers=2, progress=False)
     assert result.ok
