@@ -2,7 +2,8 @@
 
 - `NoLift`: no candidates (the zero-knowledge baseline climbs only in lift it flies into);
 - `MappedLift`: its lift map (its own finds, and with shared maps the others' too), weighed
-  by the local decision of Sec. 4.2;
+  by the local decision of Sec. 4.2; with ``LiftRules.recurrence``, when the map offers
+  nothing, a place where lift recurs and is due (`skysurf.maps.recurrence`);
 - `TruthLift`: every live thermal, handed over by the sim (the oracle bound only).
 
 Each candidate passes the strategy's go / no-go rule (`accepts_lift`) and must be free: a
@@ -28,6 +29,7 @@ from skysurf.guidance.waypoints import distance_m
 from skysurf.interfaces.state import SensedState
 from skysurf.interfaces.traffic import Track
 from skysurf.maps.lift import LiftMap
+from skysurf.maps.recurrence import RecurrenceLog
 
 LIFT_CHOICES = 5  # the nearest mapped lifts the local decision weighs
 LIFT_CRITERIA = (
@@ -77,6 +79,7 @@ class MappedLift:
         blocked: Blocked,
         taken: Taken,
         stacking: StackingRules | None = None,
+        recurrence: RecurrenceLog | None = None,
     ):
         self.strategy = strategy
         self.lift_map = lift_map
@@ -85,6 +88,7 @@ class MappedLift:
         self.blocked = blocked
         self.taken = taken
         self.stacking = stacking or StackingRules()
+        self.recurrence = recurrence  # with LiftRules.recurrence: where lift recurs, and when
         self.taken_by: int | None = None  # who circles at the lift this glider gave up
         self._hold: tuple[int, float] | None = None  # (feature, since when) while holding
         self.last_choice = None  # the last local decision between several lifts
@@ -142,10 +146,33 @@ class MappedLift:
             ctx = LiftContext(s.t_s, s.alt_m, self.polar.best_glide_mps, th, self.glide_ratio)
             cands = [c for c in cands if accepts(self._candidate(c, s.t_s), ctx)]
         if not cands:
-            return None
+            return self._due_site(s) if self.recurrence is not None else None
         weigh = len(cands) > 1
         f, d, _w = cands[self._choose(cands, s.t_s)] if weigh else cands[0]
         return LiftFix(d, d <= th.arrive_m, f.id)
+
+    def _due_site(self, s: SensedState) -> LiftFix | None:
+        """With no mapped lift to go to: the nearest recurring place within Delta_map that is
+        due when this glider would get there, free, and accepted by the go / no-go rule. It
+        goes into the lift map as the feature flown to (the strength met there on the mean),
+        and is not offered again until this visit's window has passed."""
+        th, v = self.th, self.polar.best_glide_mps
+        due = self.recurrence.due_sites(s.x_m, s.y_m, s.t_s, th.delta_map_m, v)
+        ctx = LiftContext(s.t_s, s.alt_m, v, th, self.glide_ratio)
+        for c in due:
+            if self.blocked(c.x_m, c.y_m, c.radius_m, *self._arrival(s, c.distance_m)):
+                continue
+            lift = LiftCandidate(
+                c.x_m, c.y_m, c.radius_m, c.distance_m, c.strength_mps, c.window_left_s
+            )
+            if not self.strategy.accepts_lift(lift, ctx):
+                continue
+            fid = self.lift_map.add(c.x_m, c.y_m, c.strength_mps, c.radius_m, s.t_s)
+            if fid is None:
+                continue
+            self.recurrence.offered(c.site_id, s.t_s + c.distance_m / v + c.window_left_s)
+            return LiftFix(c.distance_m, c.distance_m <= th.arrive_m, fid)
+        return None
 
     def _waits(self, s: SensedState, taken: Track, target_id: int) -> bool:
         """Whether to hold for room at a lift ``taken`` circles in within the stacking band:
@@ -246,10 +273,11 @@ def lift_source_for(
     blocked: Blocked,
     taken: Taken,
     stacking: StackingRules | None = None,
+    recurrence: RecurrenceLog | None = None,
 ) -> NoLift | MappedLift | TruthLift:
     """The lift source the strategy names."""
     if strategy.lift_source is LiftSource.TRUTH:
         return TruthLift(strategy, lift_map, thresholds, polar, blocked)
     if strategy.lift_source is LiftSource.NONE:
         return NoLift()
-    return MappedLift(strategy, lift_map, thresholds, polar, blocked, taken, stacking)
+    return MappedLift(strategy, lift_map, thresholds, polar, blocked, taken, stacking, recurrence)

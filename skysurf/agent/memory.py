@@ -21,6 +21,7 @@ from skysurf.cooperation.strategies import MessageKind, Strategy
 from skysurf.interfaces.state import SensedState
 from skysurf.maps.grids import Grid, LiftProbabilityGrid, MissionMap, priority_map
 from skysurf.maps.lift import LiftMap
+from skysurf.maps.recurrence import RecurrenceLog
 
 MissionMessage = TargetMessage | FootprintMessage
 
@@ -44,6 +45,9 @@ class MissionMemory:
         self.grid = Grid(bounds, grid_cell_m)
         self.lift_map = LiftMap(c_max_s=c_max_s, status_life_s=strategy.lift_rules.status_life_s)
         self.lift_prob = LiftProbabilityGrid(self.grid)
+        # where lift recurs and when (beyond the paper: LiftRules.recurrence)
+        recurs = strategy.keeps_maps and strategy.lift_rules.recurrence
+        self.recurrence = RecurrenceLog() if recurs else None
         self.mission_map = MissionMap(self.grid)
         self.target_times: dict[int, tuple[float, float]] = {}  # first sighting, last update
         self._lift_out: list[int] = []  # lift feature ids to share at the next decision tick
@@ -64,10 +68,15 @@ class MissionMemory:
         )
 
     # ---- lift ----------------------------------------------------------------------
-    def record_lift(self, x_m: float, y_m: float, t_s: float) -> None:
-        """Lift met here (the probability grid of exploration), if this glider keeps maps."""
+    def record_lift(
+        self, x_m: float, y_m: float, t_s: float, strength_mps: float, radius_m: float
+    ) -> None:
+        """Lift met here (the probability grid of exploration, and the recurrence log), if
+        this glider keeps maps."""
         if self.strategy.keeps_maps:
             self.lift_prob.record_lift(x_m, y_m, t_s)
+            if self.recurrence is not None:
+                self.recurrence.record(x_m, y_m, t_s, strength_mps, radius_m)
 
     def share_lift(self, feature_id: int) -> None:
         """Queue a lift feature for the others, if the strategy shares lift."""
@@ -93,7 +102,7 @@ class MissionMemory:
         lift_map = self.lift_map
         w_c = w_c_mps if w_c_mps is not None else 0.0
         fid = lift_map.add(x_m, y_m, w_c, radius_m, t_s, centre_sigma_m=centre_sigma_m)
-        self.record_lift(x_m, y_m, t_s)
+        self.record_lift(x_m, y_m, t_s, w_c, radius_m)
         if fid is not None and kept:
             self.share_lift(fid)  # share where lift was met and kept
             lift_map.mark_entered(fid, t_s)
@@ -128,6 +137,8 @@ class MissionMemory:
                 lift_map.mark_entered(fid, t_s)
         if fid is not None:
             self.share_lift(fid)  # the climb's measured strength
+        if self.recurrence is not None:  # the climb's strength is what the place gives
+            self.recurrence.record(x_m, y_m, t_s, climb_mps, radius_m)
         return fid
 
     def report_status(
@@ -166,7 +177,7 @@ class MissionMemory:
             return
         f = message.feature
         self.lift_map.add_feature(f, t_s, sender=str(sender))
-        self.lift_prob.record_lift(f.x_m, f.y_m, t_s)
+        self.record_lift(f.x_m, f.y_m, t_s, f.strength_mps, f.radius_m)
 
     # ---- targets and coverage ------------------------------------------------------
     def sense_targets(self, s: SensedState, camera) -> None:

@@ -142,6 +142,7 @@ class Pilot:
             self._lift_blocked,
             self._taken,
             cfg.stacking,
+            self.memory.recurrence,
         )
         self.traffic: list[Track] = []  # the others' broadcast states, last tick
         # whether this pilot's commands fly the glider: False while something outside flies

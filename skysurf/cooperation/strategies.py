@@ -115,6 +115,10 @@ class LiftRules:
       the stacking band does not give it up if the band clears soon (the circler climbing,
       this glider sinking): it holds clear of the thermal for up to this long and then enters
       below. None: the paper's rule (a taken lift is given up).
+    - ``recurrence``: the glider remembers where lift recurs and when
+      (:class:`skysurf.maps.recurrence.RecurrenceLog`); with no mapped lift to go to, a
+      recurring place that is due when the glider would get there is a go / no-go candidate
+      (its strength the mean met there, its remaining life the visit's window).
     """
 
     holdoff_own_entries_only: bool = False
@@ -122,6 +126,7 @@ class LiftRules:
     remaining_life: bool = False
     stack_at_arrival: bool = False
     wait_for_room_s: float | None = None
+    recurrence: bool = False
 
 
 PAPER_LIFT_RULES = LiftRules()
@@ -467,4 +472,5 @@ STRATEGIES.alias("proposed", "proposed-rho1")
 
 # Beyond the paper: registered after the paper's strategies and the bound (its module
 # derives from PaperStrategy, defined above).
-import skysurf.cooperation.flock  # noqa: E402, F401
+import skysurf.cooperation.flock  # noqa: E402
+import skysurf.cooperation.learning  # noqa: E402, F401
