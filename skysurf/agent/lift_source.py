@@ -153,13 +153,17 @@ class MappedLift:
 
     def _due_site(self, s: SensedState) -> LiftFix | None:
         """With no mapped lift to go to: the nearest recurring place within Delta_map that is
-        due when this glider would get there, free, and accepted by the go / no-go rule. It
-        goes into the lift map as the feature flown to (the strength met there on the mean),
-        and is not offered again until this visit's window has passed."""
-        th, v = self.th, self.polar.best_glide_mps
+        due when this glider would get there, that its map does not hold already (then the
+        map's rules apply), free, and accepted by the go / no-go rule. It goes into the lift
+        map as a feature that lives until the visit's window closes, not held off by delta_l,
+        so that from then on it is a mapped lift like any other (flown to when the state
+        machine wants lift, searched for on arrival, rejected if not found)."""
+        th, v, lm = self.th, self.polar.best_glide_mps, self.lift_map
         due = self.recurrence.due_sites(s.x_m, s.y_m, s.t_s, th.delta_map_m, v)
         ctx = LiftContext(s.t_s, s.alt_m, v, th, self.glide_ratio)
         for c in due:
+            if lm.nearest(c.x_m, c.y_m, s.t_s, lm.merge_radius_m) is not None:
+                continue
             if self.blocked(c.x_m, c.y_m, c.radius_m, *self._arrival(s, c.distance_m)):
                 continue
             lift = LiftCandidate(
@@ -167,11 +171,18 @@ class MappedLift:
             )
             if not self.strategy.accepts_lift(lift, ctx):
                 continue
-            fid = self.lift_map.add(c.x_m, c.y_m, c.strength_mps, c.radius_m, s.t_s)
-            if fid is None:
-                continue
-            self.recurrence.offered(c.site_id, s.t_s + c.distance_m / v + c.window_left_s)
-            return LiftFix(c.distance_m, c.distance_m <= th.arrive_m, fid)
+            ends_s = s.t_s + c.distance_m / v + c.window_left_s
+            fid = lm.add(
+                c.x_m,
+                c.y_m,
+                c.strength_mps,
+                c.radius_m,
+                s.t_s,
+                first_seen_s=min(s.t_s, ends_s - lm.c_max_s),
+                last_entered_s=s.t_s - th.delta_l_s,
+            )
+            if fid is not None:
+                return LiftFix(c.distance_m, c.distance_m <= th.arrive_m, fid)
         return None
 
     def _waits(self, s: SensedState, taken: Track, target_id: int) -> bool:

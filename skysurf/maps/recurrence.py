@@ -62,7 +62,6 @@ class Site:
     n_sightings: int = 0
     strength_sum_mps: float = 0.0
     radius_sum_m: float = 0.0
-    next_offer_s: float = -math.inf  # not offered again before this (a visit is under way)
 
     @property
     def recurring(self) -> bool:
@@ -157,7 +156,7 @@ class RecurrenceLog:
         ``speed_mps``, would get there; nearest first (then by id)."""
         out = []
         for site in self.sites:
-            if not site.recurring or t_s < site.next_offer_s:
+            if not site.recurring:
                 continue
             d = math.hypot(site.x_m - x_m, site.y_m - y_m)
             if d > radius_m:
@@ -170,7 +169,3 @@ class RecurrenceLog:
             )
         out.sort(key=lambda c: (c.distance_m, c.site_id))
         return out
-
-    def offered(self, site_id: int, until_s: float) -> None:
-        """A visit to the site is under way: not offered again before ``until_s``."""
-        self.sites[site_id].next_offer_s = until_s

@@ -65,8 +65,12 @@ def test_a_place_met_at_two_releases_is_flown_to_when_due_and_only_then():
     assert fix.distance_m == pytest.approx(800.0)
     f = mem.lift_map.get(fix.feature_id)
     assert (f.x_m, f.y_m, f.strength_mps) == pytest.approx((800.0, 0.0, 1.8))
-    mem.lift_map.remove(fix.feature_id)
-    assert src.find(_at(1900.0), False, None) is None  # offered once per visit
+    # a mapped lift from now on, until the visit's window closes (240 s after the release)
+    again = src.find(_at(1890.0), False, None)
+    assert again.feature_id == fix.feature_id and len(mem.lift_map) == 1
+    assert mem.lift_map.weight(f, 2235.0) > 0.0 >= mem.lift_map.weight(f, 2245.0)
+    mem.lift_map.mark_rejected(fix.feature_id, 1990.0)  # searched for, not found
+    assert src.find(_at(2000.0), False, None) is None  # the map's rejection holds it off
     # without the rule the same memory offers nothing
     rho1 = MappedLift(
         STRATEGIES["proposed-rho1"], mem.lift_map, TH, POLAR, lambda *a: False, lambda *a: None

@@ -55,7 +55,7 @@ def test_due_around_the_next_expected_release_only():
     assert log.due(site, 3100.0) == pytest.approx(140.0)  # two cycles on
 
 
-def test_due_sites_are_judged_at_arrival_within_the_radius_and_not_offered_twice():
+def test_due_sites_are_judged_at_arrival_within_the_radius():
     log = RecurrenceLog()
     for t in (0.0, 1000.0):
         log.record(2000.0, 0.0, t, 2.0, 50.0)  # 2 km from the glider
@@ -66,11 +66,10 @@ def test_due_sites_are_judged_at_arrival_within_the_radius_and_not_offered_twice
     due = log.due_sites(0.0, 0.0, 1800.0, 3000.0, 10.0)
     assert [c.site_id for c in due] == [0]
     assert due[0].distance_m == pytest.approx(2000.0)
+    assert due[0].window_left_s == pytest.approx(240.0)
     assert log.due_sites(0.0, 0.0, 1800.0, 1500.0, 10.0) == []  # beyond the radius
     due = log.due_sites(0.0, 0.0, 1950.0, 3000.0, 10.0)
     assert [c.site_id for c in due] == [1, 0]  # nearest first
-    log.offered(1, 2400.0)
-    assert [c.site_id for c in log.due_sites(0.0, 0.0, 1950.0, 3000.0, 10.0)] == [0]
 
 
 @pytest.mark.parametrize(
