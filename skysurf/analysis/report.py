@@ -132,6 +132,8 @@ def glider_table(summary: Summary) -> Table:
 
 
 def _notes(run: RunFolder) -> list[str]:
+    """The page's notes: each glider that ended early, each fault as flown, the run's status
+    when it is not ok (a reader sees what went wrong before reading the tables)."""
     out = []
     dur = run.duration_s
     for g in run.summary.gliders:
@@ -139,6 +141,14 @@ def _notes(run: RunFolder) -> list[str]:
             end = g.ended_at_s
             when = f" at {end / 60.0:.1f} of {dur / 60.0:.1f} min" if end is not None else ""
             out.append(f"Glider {g.id} ended{when} ({g.status}).")
+    for f in run.summary.faults or ():
+        what = f.kind + (f" {f.value:g}" if f.value is not None else "")
+        what += f" ({f.surface})" if f.surface else ""
+        if f.started_s is None:
+            out.append(f"Fault {what} on glider {f.glider} never struck (its flight had ended).")
+            continue
+        span = f"from {f.started_s / 60.0:.1f} to {f.ended_s / 60.0:.1f} min"
+        out.append(f"Fault {what} on glider {f.glider} {span}: {f.reason}.")
     if run.summary.status != "ok":
         out.append(f"Run status: {run.summary.status}.")
     return out

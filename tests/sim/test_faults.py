@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from skysurf.analysis import report
 from skysurf.config.loader import (
     bundled_scenarios_dir,
     dump_scenario,
@@ -145,6 +146,9 @@ def test_mission_a_is_degraded_and_its_folder_complete(mission_a):
     assert ends.reason.str.contains("until_s").sum() == 2
     assert ends.reason.str.contains("mission end").sum() == 1
     assert all(g.status == "ok" for g in r.summary.gliders)  # nothing retired
+    notes = report._notes(folder)  # the report's page lists each fault and the run's status
+    assert "Fault vario_bias -1 on glider 1 from 1.0 to 4.0 min: injected fault." in notes
+    assert notes[-1] == "Run status: degraded."
 
 
 # ---- mission B: vario noise and a GPS dropout on glider 1, a silent radio on glider 2 ------
