@@ -63,7 +63,7 @@ def test_lost_is_today_s_kind_and_a_registered_kind_is_accepted():
 @pytest.mark.parametrize(
     ("body", "key", "words"),
     [
-        ('[autopilot]\ninner_loop = "sdre"\n', "autopilot.inner_loop", "unknown inner loop 'sdre'"),
+        ('[autopilot]\ninner_loop = "ndi"\n', "autopilot.inner_loop", "unknown inner loop 'ndi'"),
         (
             '[[faults]]\nglider = 1\nat_s = 5.0\nkind = "fire"\n',
             "faults.0.kind",

@@ -185,7 +185,9 @@
     <!-- [est] Cndr -0.035 /rad (positive rudder yaws the nose left) -->
     <property value="-0.035"> aero/coefficient/Cndr </property>
   </system>
-  <!-- Autopilot channels, in execution order: modes, outer loops, inner loops. -->
+  <!-- Autopilot channels, in execution order: modes, outer loops, inner loops (the PID
+       channels, then the dynamic inversion, idle unless engaged, which overwrites their
+       surface commands while it flies). -->
   <system file="ap_modes"/>
   <system file="ap_heading"/>
   <system file="ap_altitude"/>
@@ -193,6 +195,7 @@
   <system file="ap_pitch"/>
   <system file="ap_roll"/>
   <system file="ap_yaw"/>
+  <system file="ap_sdre"/>
   <system file="battery"/>
   <system file="faults"/>
 

@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from collections.abc import Mapping
 
+from skysurf.autopilot.inner_loops import require
 from skysurf.autopilot.modes import channel_modes
 from skysurf.fdm.glider import Glider
 from skysurf.interfaces.control import FlightMode, LateralMode, Setpoints
@@ -49,9 +50,12 @@ OUTPUTS = (
 
 
 class Autopilot:
-    """Modes, setpoints and gains of one glider's XML autopilot."""
+    """Modes, setpoints and gains of one glider's XML autopilot, flying the attitude channels
+    with the registered inner loop `inner_loop` (checked against the airframe first)."""
 
-    def __init__(self, glider: Glider):
+    def __init__(self, glider: Glider, inner_loop: str = "pid"):
+        self.inner_loop = require(inner_loop, glider.airframe.folder)
+        self.inner_loop.engage(glider)
         self.glider = glider
         every = (*MODE_PROPS, *SETPOINTS, *OUTPUTS, *(p for ps in GAINS.values() for p in ps))
         self._node = {p: glider.property_node(p) for p in every}  # checked to exist here

@@ -16,7 +16,9 @@ import control
 import numpy as np
 
 from skysurf.autopilot.autopilot import Autopilot, Setpoints
+from skysurf.autopilot.inner_loops import require
 from skysurf.autopilot.modes import FlightMode, LateralMode
+from skysurf.fdm.airframe import Airframe, resolve_airframe
 from skysurf.fdm.glider import Glider, InitialState
 
 RECORD_HZ = 60
@@ -146,19 +148,23 @@ def _apply_step(glider: Glider, ap: Autopilot, spec: StepSpec) -> float:
 
 def measure_step(
     channel: str,
-    aircraft: str | Path | None = None,
+    aircraft: Airframe | str | Path | None = None,
     *,
     gains: dict[str, float] | None = None,
     record_factor: float = 3.0,
     fdm_hz: int = 120,
+    inner_loop: str = "pid",
 ) -> StepResult:
-    """Fly one channel's step test in JSBSim at `fdm_hz` (a multiple of RECORD_HZ) and
-    measure it with control.step_info."""
+    """Fly one channel's step test in JSBSim at `fdm_hz` (a multiple of RECORD_HZ), with the
+    registered `inner_loop` flying the attitude channels, and measure it with
+    control.step_info."""
     if fdm_hz % RECORD_HZ:
         raise ValueError(f"fdm_hz {fdm_hz} is not a multiple of the record rate {RECORD_HZ} Hz")
     spec = SPECS[channel]
-    glider = Glider(aircraft, fdm_hz=fdm_hz, name=f"step-{channel}")
-    ap = Autopilot(glider)
+    af = aircraft if isinstance(aircraft, Airframe) else resolve_airframe(aircraft)
+    require(inner_loop, af.folder)  # before JSBSim reads it
+    glider = Glider(af, fdm_hz=fdm_hz, name=f"step-{channel}")
+    ap = Autopilot(glider, inner_loop)
     if gains:
         ap.set_gains(gains)
     _operating_point(glider, ap, spec)

@@ -56,6 +56,12 @@ def tuning_methods() -> Registry:
     return TUNING_METHODS
 
 
+def inner_loops() -> Registry:
+    from skysurf.autopilot.inner_loops import INNER_LOOPS
+
+    return INNER_LOOPS
+
+
 @cache
 def channels() -> Registry:
     """Autopilot channels (and "all"), the same for `tune` and `step-response`."""

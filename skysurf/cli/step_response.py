@@ -19,6 +19,12 @@ def register(sub) -> None:
         metavar="NAME",
         help="the channel, as `tune` takes it (yaw and all fly the tests their gains act on)",
     )
+    st.add_argument(
+        "--inner-loop",
+        default="pid",
+        metavar="NAME",
+        help="the registered inner loop flying the attitude channels (pid, sdre, ...)",
+    )
     opt.add_aircraft(st)
     opt.add_fdm_hz(st)
     opt.add_json(st)
@@ -37,6 +43,7 @@ def cmd(args: argparse.Namespace) -> int:
     from skysurf.autopilot.steps import RECORD_HZ, measure_step, plot_step
 
     channel = names.check(names.channels(), args.channel, "--channel")
+    inner_loop = names.check(names.inner_loops(), args.inner_loop, "--inner-loop")
     hz = opt.fdm_hz(args, multiple_of=RECORD_HZ)
     tests = steps_of(channel)
     several = len(tests) > 1
@@ -46,7 +53,7 @@ def cmd(args: argparse.Namespace) -> int:
             plots[ch] = opt.claim_output(_plot_path(args.plot, ch, several), args.force, "--plot")
     results = []
     for ch in tests:
-        result = measure_step(ch, args.aircraft, fdm_hz=hz)
+        result = measure_step(ch, args.aircraft, fdm_hz=hz, inner_loop=inner_loop)
         if ch in plots:
             plot_step(result, plots[ch])
         results.append(result)
@@ -55,15 +62,18 @@ def cmd(args: argparse.Namespace) -> int:
         say_json(docs if several else docs[0])
         return 0
     for result in results:
-        _print(result, plots.get(result.channel))
+        _print(result, plots.get(result.channel), inner_loop)
     return 0
 
 
-def _print(result, plot: Path | None) -> None:
+def _print(result, plot: Path | None, inner_loop: str) -> None:
     d = result.to_dict()
     unit = "deg" if result.unit == "rad" else result.unit
     scale = DEG_PER_RAD if result.unit == "rad" else 1.0
-    say(f"{result.channel} step of {result.step * scale:+.3g} {unit} (JSBSim closed loop)")
+    say(
+        f"{result.channel} step of {result.step * scale:+.3g} {unit} "
+        f"(JSBSim closed loop, {inner_loop} inner loop)"
+    )
     say(f"  rise time      {d['rise_time_s']:7.2f} s")
     say(f"  settling time  {d['settling_time_s']:7.2f} s   (bound {d['settle_bound_s']:.0f} s)")
     say(f"  overshoot      {d['overshoot_pct']:7.1f} %   (bound {d['overshoot_bound_pct']:.0f} %)")

@@ -622,7 +622,8 @@ class FaultSpec(_Section):
 
 class AutopilotConfig(_Section):
     """[autopilot]: which inner loop flies the attitude channels, a registered one
-    (:data:`skysurf.autopilot.inner_loops.INNER_LOOPS`; default ``pid``, today's)."""
+    (:data:`skysurf.autopilot.inner_loops.INNER_LOOPS`): ``pid`` (the default) or ``sdre``,
+    the dynamic inversion the paper calls SDRE (docs/flight_control.md)."""
 
     inner_loop: Str = "pid"  # the inner loop flying the attitude channels (a registered name)
 

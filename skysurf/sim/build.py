@@ -266,7 +266,7 @@ def build_glider(ctx: FleetContext, i: int, start) -> GliderRun:
             heading_rad=heading,
         )
     )
-    ap = Autopilot(g)
+    ap = Autopilot(g, sc.autopilot.inner_loop)
     if ctx.start_gains:
         ap.set_gains(ctx.start_gains)
     pilot = build_pilot(ctx, i, g.metadata)

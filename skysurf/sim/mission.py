@@ -25,6 +25,7 @@ from pathlib import Path
 from shapely.geometry import Polygon
 
 from skysurf.agent.states import SOARING, SoarState
+from skysurf.autopilot.inner_loops import require as require_inner_loop
 from skysurf.cooperation.strategies import STRATEGIES, LiftSource, MessageKind
 from skysurf.errors import FDMDivergedError
 from skysurf.geo import GeodeticOrigin
@@ -85,6 +86,7 @@ class Mission:
         self.wind_en = (sc.wind.east_mps, sc.wind.north_mps)
         self._build_world(thermal_spawn_config(sc))
         self.aircraft_dir = resolve_aircraft_folder(sc, self.path)
+        require_inner_loop(sc.autopilot.inner_loop, self.aircraft_dir)
         gains_path = resolve_gains_file(sc, self.path)
         self.start_gains = load_gains(gains_path) if gains_path is not None else None
         self.polar = polar_model(self.aircraft_dir, self.rates.fdm_hz)
