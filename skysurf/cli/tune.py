@@ -29,6 +29,12 @@ def register(subparsers) -> None:
     )
     p.add_argument("--budget", type=int, default=200, help="episodes (default 200)")
     opt.add_seed(p, help="seed of the tuner (default 1)")
+    p.add_argument(
+        "--inner-loop",
+        default="pid",
+        metavar="NAME",
+        help="the registered inner loop under the tuned gains (pid, sdre, ...; default pid)",
+    )
     opt.add_aircraft(p)
     opt.add_fdm_hz(p)
     opt.add_out(p)
@@ -57,17 +63,22 @@ def _check(args: argparse.Namespace) -> tuple[str, str, int]:
 
 
 def cmd(args: argparse.Namespace) -> int:
+    from skysurf.autopilot.inner_loops import require as require_inner_loop
     from skysurf.fdm.airframe import resolve_airframe
     from skysurf.sim.run import free_run_dir
     from skysurf.tuning.session import tune_to_folder
 
     channel, method, seed = _check(args)
+    inner_loop = names.check(names.inner_loops(), args.inner_loop, "--inner-loop")
     airframe = resolve_airframe(args.aircraft)
+    require_inner_loop(inner_loop, airframe.folder)
     if args.out:
         out = opt.claim_output(Path(args.out), args.force)
     else:
         out = free_run_dir(Path(f"runs/tune_{channel}_{method}_s{seed}"))
-    s = tune_to_folder(channel, method, args.budget, seed, airframe, out, fdm_hz=args.fdm_hz)
+    s = tune_to_folder(
+        channel, method, args.budget, seed, airframe, out, fdm_hz=args.fdm_hz, inner_loop=inner_loop
+    )
     if args.json:
         say_json({"out": str(out), **s.summary})
         return 0

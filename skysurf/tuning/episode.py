@@ -47,6 +47,7 @@ class EpisodeConfig:
     diverged_effort: float = 10.0  # effort score of an episode whose FDM diverged
     floor_alt_m: float = 100.0  # below this the candidate counts as diverged
     route_accept_m: float = 30.0
+    inner_loop: str = "pid"  # the registered inner loop under the tuned outer gains
 
 
 @dataclass
@@ -197,7 +198,7 @@ def fly_episode(
     if cfg.fdm_hz % cfg.record_hz:
         raise ValueError(f"record_hz {cfg.record_hz} does not divide fdm_hz {cfg.fdm_hz}")
     glider = Glider(af, fdm_hz=cfg.fdm_hz, name="tuning")
-    ap = Autopilot(glider)
+    ap = Autopilot(glider, cfg.inner_loop)
     if gains:
         ap.set_gains(gains)
     ref = reference

@@ -109,7 +109,7 @@ class PeriodicTuner:
             airframe=glider.airframe,
             start_gains=autopilot.gains(),
             reference=ref,
-            episode=EpisodeConfig(fdm_hz=glider.fdm_hz),
+            episode=EpisodeConfig(fdm_hz=glider.fdm_hz, inner_loop=autopilot.inner_loop.name),
             check_steps=cfg.check_steps,
         )
         before, after = result.start_train_aggregate, result.train_aggregate

@@ -34,11 +34,20 @@ OVER_BUDGET = 1e3  # objective and violation of a request past the budget (never
 
 
 def step_check(
-    gains: Mapping[str, float], airframe, channels=tuple(SPECS), *, fdm_hz: int = 120
+    gains: Mapping[str, float],
+    airframe,
+    channels=tuple(SPECS),
+    *,
+    fdm_hz: int = 120,
+    inner_loop: str = "pid",
 ) -> list[dict]:
-    """The given channels' step tests flown with `gains` (the full set) at `fdm_hz`."""
+    """The given channels' step tests flown with `gains` (the full set) at `fdm_hz`, with
+    the registered `inner_loop`."""
     return [
-        measure_step(ch, airframe, gains=dict(gains), fdm_hz=fdm_hz).to_dict() for ch in channels
+        measure_step(
+            ch, airframe, gains=dict(gains), fdm_hz=fdm_hz, inner_loop=inner_loop
+        ).to_dict()
+        for ch in channels
     ]
 
 
@@ -122,7 +131,11 @@ class TuningProblem:
         steps = []
         if self.constrained:
             steps = step_check(
-                gains, self.airframe, STEP_TESTS[self.channel], fdm_hz=self.episode.fdm_hz
+                gains,
+                self.airframe,
+                STEP_TESTS[self.channel],
+                fdm_hz=self.episode.fdm_hz,
+                inner_loop=self.episode.inner_loop,
             )
         self.episode_wall_s.append(t1 - t0)
         self.check_wall_s.append(time.perf_counter() - t1)

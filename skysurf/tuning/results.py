@@ -50,14 +50,23 @@ def select_best(
         if check_steps:
             full = dict(problem.start_gains)
             full.update(gains)
-            steps = step_check(full, problem.airframe, fdm_hz=problem.episode.fdm_hz)
+            steps = step_check(
+                full,
+                problem.airframe,
+                fdm_hz=problem.episode.fdm_hz,
+                inner_loop=problem.episode.inner_loop,
+            )
             checked += 1
             if not all(s["ok"] for s in steps):
                 continue
         return Selection(int(row["eval"]), gains, float(row["aggregate"]), steps, checked)
     start = {n: float(problem.start_gains[n]) for n in names}
-    hz = problem.episode.fdm_hz
-    steps = step_check(problem.start_gains, problem.airframe, fdm_hz=hz) if check_steps else []
+    hz, loop = problem.episode.fdm_hz, problem.episode.inner_loop
+    steps = (
+        step_check(problem.start_gains, problem.airframe, fdm_hz=hz, inner_loop=loop)
+        if check_steps
+        else []
+    )
     return Selection(-1, start, math.nan, steps, checked)
 
 

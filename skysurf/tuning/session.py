@@ -41,9 +41,10 @@ def tune_to_folder(
     out_dir: Path,
     *,
     fdm_hz: int = 120,
+    inner_loop: str = "pid",
 ) -> TuningSession:
-    """Tune `channel` with `method` at `fdm_hz` and write the session's folder (created if
-    missing)."""
+    """Tune `channel` with `method` at `fdm_hz`, under the registered `inner_loop`, and write
+    the session's folder (created if missing)."""
     from skysurf.atomic import write_atomic, write_json
     from skysurf.tuning.episode import EpisodeConfig
     from skysurf.tuning.gains_io import write_gains
@@ -53,7 +54,7 @@ def tune_to_folder(
     from skysurf.tuning.runner import tune
 
     out_dir.mkdir(parents=True, exist_ok=True)
-    episode = EpisodeConfig(fdm_hz=fdm_hz)
+    episode = EpisodeConfig(fdm_hz=fdm_hz, inner_loop=inner_loop)
     result = tune(channel, method, budget, seed, airframe=airframe, episode=episode)
     judge = TuningProblem(channel, 1, airframe=airframe, start_gains=None, episode=episode)
     before = judge.fly(result.start_gains, HELD_OUT, record=True)
@@ -64,6 +65,7 @@ def tune_to_folder(
         "seed": seed,
         "budget": budget,
         "airframe": airframe.name,
+        "inner_loop": inner_loop,
         "train_aggregate": result.train_aggregate,
         "held_out_aggregate": after.aggregate,
         "steps_ok": result.steps_ok,

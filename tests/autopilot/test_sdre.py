@@ -191,3 +191,14 @@ def test_the_cli_names_the_missing_derivative_in_one_line(airframe_copy):
     assert r.returncode == 2 and len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
     assert str(folder / "lacking.xml") in lines[0] and "aero/coefficient/Cmde" in lines[0]
 
+
+@flight
+def test_a_tuning_episode_flies_under_either_inner_loop():
+    """DLnT and the other tuners score outer gains under the inner loop they are given."""
+    from skysurf.tuning.episode import EpisodeConfig, fly_episode
+    from skysurf.tuning.reference import TRAIN
+
+    pid = fly_episode(TRAIN, config=EpisodeConfig())
+    sdre = fly_episode(TRAIN, config=EpisodeConfig(inner_loop="sdre"))
+    assert not pid.diverged and not sdre.diverged
+    assert np.all(np.isfinite(sdre.objectives)) and sdre.scores != pid.scores
