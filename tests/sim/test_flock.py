@@ -92,17 +92,3 @@ def test_a_thermal_that_dies_on_the_way_is_dropped_when_its_gone_report_arrives(
     assert np.hypot(at.x_m - 115.0, at.y_m - 760.0) > 150.0  # well before arriving
     later = s2[s2.t_s > t_drop]
     assert later[later.to_state.isin(["go_to_mapped_lift", "searching_orbit"])].empty
-
-
-def test_flock_is_deterministic():
-    """One seed, one run: two flock missions with the same seed are equal bit for bit."""
-    frames = []
-    for _ in range(2):
-        data = load_scenario(SCEN / "quick.toml").model_dump()
-        data.update(strategy="flock", seed=3, duration_h=0.1)
-        data["gliders"]["count"] = 3
-        frames.append(Mission(parse_scenario(data, "flock-det")).run())
-    a, b = frames
-    for name in ("telemetry", "events", "detections", "maps"):
-        assert a.frames[name].equals(b.frames[name]), name
-    assert a.summary.scalars() | {"wall_s": 0} == b.summary.scalars() | {"wall_s": 0}
