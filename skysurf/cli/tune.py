@@ -35,6 +35,13 @@ def register(subparsers) -> None:
         metavar="NAME",
         help="the registered inner loop under the tuned gains (pid, sdre, ...; default pid)",
     )
+    p.add_argument(
+        "--effort-weight",
+        type=float,
+        default=0.0,
+        metavar="W",
+        help="weight of control effort in the goal: tracking error + W x effort (default 0)",
+    )
     opt.add_aircraft(p)
     opt.add_fdm_hz(p)
     opt.add_out(p)
@@ -52,6 +59,8 @@ def _check(args: argparse.Namespace) -> tuple[str, str, int]:
         raise InputError(_WHERE, "must be at least 1 episode", key="--budget")
     if seed < 0:
         raise InputError(_WHERE, "must be >= 0", key="--seed")
+    if not (args.effort_weight >= 0.0 and math.isfinite(args.effort_weight)):
+        raise InputError(_WHERE, "must be a finite number >= 0", key="--effort-weight")
     from skysurf.tuning.methods import tuning_method
 
     tuning_method(method, where=f"{_WHERE}: --method")  # not installed: what to install
@@ -77,7 +86,15 @@ def cmd(args: argparse.Namespace) -> int:
     else:
         out = free_run_dir(Path(f"runs/tune_{channel}_{method}_s{seed}"))
     s = tune_to_folder(
-        channel, method, args.budget, seed, airframe, out, fdm_hz=args.fdm_hz, inner_loop=inner_loop
+        channel,
+        method,
+        args.budget,
+        seed,
+        airframe,
+        out,
+        fdm_hz=args.fdm_hz,
+        inner_loop=inner_loop,
+        effort_weight=args.effort_weight,
     )
     if args.json:
         say_json({"out": str(out), **s.summary})

@@ -23,6 +23,13 @@
    some elite buffer action dominates it; after `max_tries` proposals the most promising one
    is flown. The share of rejected offspring is logged. Then the boundary is updated.
 The end criterion is the evaluation budget. numpy and torch generators come from the seed.
+
+Options beyond the paper (DLnTConfig): the network trained on every action flown instead of
+the buffer (`train_on`), offspring ranked by predicted dominance instead of screened
+(`screen`), no network at all (`network`), and the problem's effort weight in the scalar
+reward. The log keeps, for every child flown while a network exists, what the network
+predicted and what the child turned out to be, so its predictive power can be measured
+(`tools/bench_dlnt_network.py`).
 """
 
 from __future__ import annotations
@@ -73,6 +80,16 @@ class DLnTConfig:
     scalar: str = "aggregate"
     violation_penalty: float = 10.0  # scalar reward per unit of step-bound violation
     classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
+    # The network. False: no delayed learning; the slots it would screen fly the first
+    # proposal, as local search does (the ablation of docs/results.md).
+    network: bool = True
+    # What it trains on: "buffer" (two balanced halves, buffer_size actions in all, the
+    # paper's reading) or "history" (every action flown so far).
+    train_on: str = "buffer"
+    # How it is used: "reject" (a yes/no screen at reject_p, up to max_tries proposals) or
+    # "rank" (max_tries proposals; the one of the highest predicted dominance over the elite
+    # buffer actions, P(dominates) - P(dominated) averaged, is flown).
+    screen: str = "reject"
 
 
 @dataclass
@@ -88,6 +105,16 @@ class DLnTLog:
     local_flown: int = 0
     local_elite: int = 0  # the same for unscreened local-search offspring
     steps: list[float] = field(default_factory=list)
+    # the neither-share (label 0) of each training set's pairs
+    train_neither_share: list[float] = field(default_factory=list)
+    # per child flown while a network exists: its phase, the network's P(some elite buffer
+    # action dominates it) and predicted dominance, and the truth once flown (dominated by
+    # an elite buffer action; elite with respect to the boundary)
+    pred_phase: list[str] = field(default_factory=list)
+    pred_p_dominated: list[float] = field(default_factory=list)
+    pred_rank: list[float] = field(default_factory=list)
+    true_dominated: list[bool] = field(default_factory=list)
+    true_elite: list[bool] = field(default_factory=list)
 
     @property
     def rejected_share(self) -> float:
@@ -107,6 +134,12 @@ class DLnTLog:
             "local_flown": self.local_flown,
             "local_elite": self.local_elite,
             "final_step": self.steps[-1] if self.steps else math.nan,
+            "train_neither_share": list(self.train_neither_share),
+            "pred_phase": list(self.pred_phase),
+            "pred_p_dominated": list(self.pred_p_dominated),
+            "pred_rank": list(self.pred_rank),
+            "true_dominated": list(self.true_dominated),
+            "true_elite": list(self.true_elite),
         }
 
 
@@ -125,6 +158,15 @@ class DLnT:
             raise ValueError(f"unknown dominance_on {self.config.dominance_on!r}")
         if self.config.scalar not in ("aggregate", "relative_mean"):
             raise ValueError(f"unknown scalar {self.config.scalar!r}")
+        if self.config.train_on not in ("buffer", "history"):
+            raise ValueError(f"unknown train_on {self.config.train_on!r}")
+        if self.config.screen not in ("reject", "rank"):
+            raise ValueError(f"unknown screen {self.config.screen!r}")
+        # the problem's weight of control effort in the scalar goal (0: tracking only)
+        self.effort_weight = float(getattr(problem, "effort_weight", 0.0))
+        if self.effort_weight and self.config.scalar != "aggregate":
+            raise ValueError("an effort weight needs scalar = 'aggregate'")
+        self.clf: DominanceClassifier | None = None
         self.x: list[np.ndarray] = []
         self.f: list[np.ndarray] = []  # reward scores (see DLnTConfig.dominance_on)
         self.v: list[float] = []  # step-bound violation (0: feasible)
@@ -161,8 +203,12 @@ class DLnT:
         if self.config.scalar == "aggregate":
             if self.config.dominance_on == "tracking_effort":
                 r = f[:, 0]
+                effort = f[:, 1]
             else:
                 r = np.sum(f[:, : len(TRACKED)], axis=1)
+                effort = f[:, len(TRACKED)]
+            if self.effort_weight:
+                r = r + self.effort_weight * effort
         else:
             if self.config.dominance_on == "tracking_effort":
                 n = len(TRACKED)
@@ -227,9 +273,12 @@ class DLnT:
 
     # ---- delayed learning ----------------------------------------------------------------
     def training_set(self) -> tuple[np.ndarray, np.ndarray]:
-        """Ordered pairs of two balanced subsets: elite and dominated w.r.t. the boundary."""
+        """Ordered pairs of two balanced subsets, elite and dominated w.r.t. the boundary
+        (train_on "buffer"), or of every action flown (train_on "history")."""
         f, v = np.asarray(self.f), np.asarray(self.v)
         x = np.asarray(self.x)
+        if self.config.train_on == "history":
+            return constrained_pair_dataset(x, f, v)
         r = self.reward(f, v)
         elite = self._elite(f, v)
         half = self.config.buffer_size // 2
@@ -242,6 +291,7 @@ class DLnT:
 
     def learn(self) -> DominanceClassifier:
         pairs, labels = self.training_set()
+        self.log.train_neither_share.append(float(np.mean(labels == 0)) if len(labels) else 0.0)
         seed = self.torch_seed + self._models
         self._models += 1
         clf = DominanceClassifier(self.problem.space.dim, seed, self.config.classifier)
@@ -260,9 +310,42 @@ class DLnT:
         pairs = np.hstack([np.tile(child, (len(others), 1)), others])
         return float(np.max(clf.predict_proba(pairs)[:, 2]))
 
+    def predicted_dominance(
+        self, clf: DominanceClassifier, child: np.ndarray, idx: np.ndarray
+    ) -> float:
+        """P(child dominates) - P(child is dominated), averaged over the elite buffer
+        actions: the rank score (higher is better)."""
+        f, v = np.asarray(self.f)[idx], np.asarray(self.v)[idx]
+        elite = idx[self._elite(f, v)]
+        if len(elite) == 0:
+            return 0.0
+        others = np.asarray(self.x)[elite]
+        p = clf.predict_proba(np.hstack([np.tile(child, (len(others), 1)), others]))
+        return float(np.mean(p[:, 0] - p[:, 2]))
+
+    def _record_prediction(self, child, idx, phase, f, v) -> None:
+        """What the current network predicted for a flown child, and the truth (no draws
+        from the generators: the run is the same with or without it)."""
+        clf = self.clf
+        fi, vi = np.asarray(self.f)[idx], np.asarray(self.v)[idx]
+        elite = idx[self._elite(fi, vi)]
+        truth = False
+        if len(elite):
+            lab = constrained_label_matrix(
+                f, [v], np.asarray(self.f)[elite], np.asarray(self.v)[elite]
+            )
+            truth = bool(np.any(lab == DOMINATED))
+        self.log.pred_phase.append(phase)
+        self.log.pred_p_dominated.append(self.p_dominated(clf, child, idx))
+        self.log.pred_rank.append(self.predicted_dominance(clf, child, idx))
+        self.log.true_dominated.append(truth)
+        self.log.true_elite.append(bool(self._elite(f, v)[0]))
+
     # ---- the loop ------------------------------------------------------------------------
-    def _fly(self, parent: int, child: np.ndarray, phase: str) -> None:
+    def _fly(self, parent: int, child: np.ndarray, phase: str, idx=None) -> None:
         f, v = self._evaluate(child, phase)
+        if self.clf is not None and idx is not None:
+            self._record_prediction(child, idx, phase, f, v)
         elite = bool(self._elite(f, v)[0])
         if phase == "screened":
             self.log.screened_flown += 1
@@ -281,27 +364,50 @@ class DLnT:
         self.update_boundary()
         while p.remaining > 0:
             for _ in range(min(cfg.l_t, p.remaining)):
-                parent, child = self.propose(self.buffer())
-                self._fly(parent, child, "local")
+                idx = self.buffer()
+                parent, child = self.propose(idx)
+                self._fly(parent, child, "local", idx)
             if p.remaining <= 0:
                 break
-            clf = self.learn()
+            if not cfg.network:
+                for _ in range(min(cfg.d_t, p.remaining)):
+                    parent, child = self.propose(self.buffer())
+                    self._fly(parent, child, "local")
+                self.update_boundary()
+                continue
+            clf = self.clf = self.learn()
             for _ in range(min(cfg.d_t, p.remaining)):
                 idx = self.buffer()
-                best = None
-                for _ in range(cfg.max_tries):
-                    parent, child = self.propose(idx)
-                    pd_ = self.p_dominated(clf, child, idx)
-                    self.log.proposed += 1
-                    if best is None or pd_ < best[0]:
-                        best = (pd_, parent, child)
-                    if pd_ <= cfg.reject_p:
-                        break
-                    self.log.rejected += 1
-                _, parent, child = best
-                self._fly(parent, child, "screened")
+                if cfg.screen == "rank":
+                    parent, child = self._ranked(clf, idx)
+                else:
+                    parent, child = self._screened(clf, idx)
+                self._fly(parent, child, "screened", idx)
             self.update_boundary()
         return self.log
+
+    def _screened(self, clf: DominanceClassifier, idx: np.ndarray) -> tuple[int, np.ndarray]:
+        """The first proposal the network does not reject, else the least likely dominated."""
+        cfg = self.config
+        best = None
+        for _ in range(cfg.max_tries):
+            parent, child = self.propose(idx)
+            pd_ = self.p_dominated(clf, child, idx)
+            self.log.proposed += 1
+            if best is None or pd_ < best[0]:
+                best = (pd_, parent, child)
+            if pd_ <= cfg.reject_p:
+                break
+            self.log.rejected += 1
+        return best[1], best[2]
+
+    def _ranked(self, clf: DominanceClassifier, idx: np.ndarray) -> tuple[int, np.ndarray]:
+        """Of max_tries proposals, the one of the highest predicted dominance."""
+        tries = [self.propose(idx) for _ in range(self.config.max_tries)]
+        score = [self.predicted_dominance(clf, child, idx) for _, child in tries]
+        self.log.proposed += len(tries)
+        self.log.rejected += len(tries) - 1
+        return tries[int(np.argmax(score))]
 
 
 def label_counts(f: np.ndarray) -> dict[int, int]:

@@ -83,8 +83,14 @@ class TuningProblem:
     start_gains: Mapping[str, float] | None = None
     episode: EpisodeConfig = field(default_factory=EpisodeConfig)
     constrained: bool = True  # fly the step tests with every evaluation
+    # Weight of the control effort in the scalar goal: the best gains are those of the
+    # least aggregate tracking error + effort_weight x effort (0: tracking only, the paper's
+    # goal). DLnT's scalar reward uses it too; the other methods see all seven objectives.
+    effort_weight: float = 0.0
 
     def __post_init__(self) -> None:
+        if not (self.effort_weight >= 0.0 and np.isfinite(self.effort_weight)):
+            raise ValueError(f"effort_weight must be finite and >= 0, not {self.effort_weight}")
         if not isinstance(self.airframe, Airframe):
             self.airframe = resolve_airframe(self.airframe)
         if self.start_gains is None:

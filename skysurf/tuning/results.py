@@ -1,7 +1,8 @@
 """A tuning run's result, and the one selection rule every method's history goes through.
 
 Selection: the flown candidates ordered by aggregate tracking error on the training
-reference; the first whose gains meet every Flight-core-II step-response bound
+reference (plus the problem's effort weight times the control effort, if one is set); the
+first whose gains meet every Flight-core-II step-response bound
 (`skysurf.autopilot.steps`, all five channels) is the method's best. In a constrained
 problem the bounds of the tuned channel's tests were flown with each evaluation, so only
 feasible candidates are considered and the five tests are flown once more for the winner;
@@ -41,7 +42,12 @@ def select_best(
     if problem.constrained:
         ok = ok[ok["steps_ok"].astype(bool)]
         shortlist = len(ok)
-    ok = ok.sort_values(["aggregate", "eval"], kind="stable")
+    w = getattr(problem, "effort_weight", 0.0)
+    if w:
+        ok = ok.assign(_goal=ok["aggregate"] + w * ok["effort"])
+        ok = ok.sort_values(["_goal", "eval"], kind="stable")
+    else:
+        ok = ok.sort_values(["aggregate", "eval"], kind="stable")
     names = problem.space.names
     checked = 0
     for _, row in ok.head(shortlist).iterrows():

@@ -45,13 +45,15 @@ def tune(
     constrained: bool = True,
     check_steps: bool = True,
     shortlist: int = 30,
+    effort_weight: float = 0.0,
 ) -> TuningResult:
     """Tune `channel`'s gains with `method` in `budget` evaluations on `reference`.
 
     An evaluation is one episode on the reference plus (if `constrained`) the step tests of
     the channels the gains act on; `check_steps` flies all five tests for the selected gains.
     `config` is the method's own settings (`dlnt` is the same, for DLnT). An unknown method
-    raises UnknownNameError (one line listing the registered methods).
+    raises UnknownNameError (one line listing the registered methods). `effort_weight`
+    adds that much of the control effort to the scalar goal (`TuningProblem`).
     """
     _check_args(channel, budget, seed)
     tuner = tuning_method(method)
@@ -65,6 +67,7 @@ def tune(
         start_gains=start_gains,
         episode=episode or EpisodeConfig(),
         constrained=constrained,
+        effort_weight=effort_weight,
     )
     info = tuner.run(problem, seed, config if config is not None else dlnt)
     info["requests"] = problem.requests

@@ -42,9 +42,11 @@ def tune_to_folder(
     *,
     fdm_hz: int = 120,
     inner_loop: str = "pid",
+    effort_weight: float = 0.0,
 ) -> TuningSession:
-    """Tune `channel` with `method` at `fdm_hz`, under the registered `inner_loop`, and write
-    the session's folder (created if missing)."""
+    """Tune `channel` with `method` at `fdm_hz`, under the registered `inner_loop`, with
+    `effort_weight` x effort added to the goal, and write the session's folder (created if
+    missing)."""
     from skysurf.atomic import write_atomic, write_json
     from skysurf.tuning.episode import EpisodeConfig
     from skysurf.tuning.gains_io import write_gains
@@ -55,7 +57,15 @@ def tune_to_folder(
 
     out_dir.mkdir(parents=True, exist_ok=True)
     episode = EpisodeConfig(fdm_hz=fdm_hz, inner_loop=inner_loop)
-    result = tune(channel, method, budget, seed, airframe=airframe, episode=episode)
+    result = tune(
+        channel,
+        method,
+        budget,
+        seed,
+        airframe=airframe,
+        episode=episode,
+        effort_weight=effort_weight,
+    )
     judge = TuningProblem(channel, 1, airframe=airframe, start_gains=None, episode=episode)
     before = judge.fly(result.start_gains, HELD_OUT, record=True)
     after = judge.fly(result.best_gains, HELD_OUT, record=True)
@@ -66,6 +76,7 @@ def tune_to_folder(
         "budget": budget,
         "airframe": airframe.name,
         "inner_loop": inner_loop,
+        "effort_weight": effort_weight,
         "train_aggregate": result.train_aggregate,
         "held_out_aggregate": after.aggregate,
         "steps_ok": result.steps_ok,

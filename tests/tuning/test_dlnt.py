@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import replace
 from types import SimpleNamespace
 
 import numpy as np
@@ -106,7 +107,7 @@ def test_the_screen_flies_the_child_least_likely_dominated(monkeypatch):
         seen.append((next(draws), child.copy()))
         return seen[-1][0]
 
-    def fly(self, parent, child, phase):
+    def fly(self, parent, child, phase, idx=None):
         if phase == "screened":
             flown.append(child.copy())
             best = min(seen[-SMALL.max_tries :], key=lambda t: t[0])[1]
@@ -129,3 +130,82 @@ def test_same_seed_same_result_with_the_step_bound_constraint():
     a, b = run(), run()
     pd.testing.assert_frame_equal(a.to_pandas(), b.to_pandas())
     assert a.best_gains == b.best_gains and a.info == b.info
+
+
+def test_without_the_network_no_classifier_is_trained(monkeypatch):
+    """network=False: no learning phase, no screening; every slot flies its first proposal."""
+
+    def no_learning(self):
+        raise AssertionError("learned without a network")
+
+    monkeypatch.setattr(DLnT, "learn", no_learning)
+    problem = _Bowl(22)
+    log = DLnT(problem, 3, replace(SMALL, network=False)).run()
+    assert problem.flown == ["init"] * 6 + ["local"] * 16
+    assert log.proposed == log.rejected == log.learning_phases == 0
+    assert log.pred_phase == []
+
+
+def test_training_on_the_history_uses_every_action_flown():
+    d = DLnT(_Bowl(30), 3, replace(SMALL, train_on="history"))
+    d.run()
+    pairs, labels = d.training_set()
+    n = len(d.x)
+    assert n == 30 and len(pairs) == len(labels) == n * (n - 1)
+    buffer_pairs, _ = DLnT.training_set(_replace_config(d, train_on="buffer"))
+    assert len(buffer_pairs) == SMALL.buffer_size * (SMALL.buffer_size - 1)
+
+
+def _replace_config(d, **changes):
+    d.config = replace(d.config, **changes)
+    return d
+
+
+def test_ranking_flies_the_child_of_the_highest_predicted_dominance(monkeypatch):
+    """screen="rank": max_tries proposals per slot, the one the network ranks highest flown."""
+    seen, flown = [], []
+    draws = iter(np.random.default_rng(2).uniform(-1.0, 1.0, 1000))
+
+    def predicted(self, clf, child, idx):
+        seen.append((next(draws), child.copy()))
+        return seen[-1][0]
+
+    def fly(self, parent, child, phase, idx=None):
+        if phase == "screened":
+            flown.append(child.copy())
+            best = max(seen[-SMALL.max_tries :], key=lambda t: t[0])[1]
+            assert np.array_equal(child, best)
+        self._evaluate(child, phase)
+
+    monkeypatch.setattr(DLnT, "predicted_dominance", predicted)
+    monkeypatch.setattr(DLnT, "_fly", fly)
+    log = DLnT(_Bowl(22), 3, replace(SMALL, screen="rank")).run()
+    assert len(flown) == 8 and len(seen) == 8 * SMALL.max_tries
+    assert log.proposed == 8 * SMALL.max_tries and log.rejected == 8 * (SMALL.max_tries - 1)
+
+
+def test_predictions_are_logged_without_changing_the_run():
+    """Every child flown once a network exists has its prediction and its truth logged; the
+    log draws nothing, so the flown actions are those of a run that does not log."""
+    d = DLnT(_Bowl(22), 3, SMALL)
+    log = d.run()
+    # the local children of the second frame and the screened ones of both
+    assert log.pred_phase == ["screened"] * 4 + ["local"] * 4 + ["screened"] * 4
+    assert len(log.pred_p_dominated) == len(log.true_dominated) == len(log.true_elite) == 12
+    assert all(0.0 <= p <= 1.0 for p in log.pred_p_dominated)
+    assert all(-1.0 <= r <= 1.0 for r in log.pred_rank)
+
+    quiet = DLnT(_Bowl(22), 3, SMALL)
+    quiet._record_prediction = lambda *args: None
+    quiet.run()
+    assert np.array_equal(np.asarray(d.x), np.asarray(quiet.x))
+
+
+def test_the_effort_weight_enters_the_scalar_reward():
+    problem = _Bowl(22)
+    problem.effort_weight = 2.0
+    d = DLnT(problem, 3, SMALL)
+    f = np.arange(7.0)
+    assert d.reward(f)[0] == pytest.approx(sum(range(6)) + 2.0 * 6.0)
+    with pytest.raises(ValueError, match="effort weight"):
+        DLnT(problem, 3, replace(SMALL, scalar="relative_mean"))
