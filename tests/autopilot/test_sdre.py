@@ -202,3 +202,35 @@ def test_a_tuning_episode_flies_under_either_inner_loop():
     sdre = fly_episode(TRAIN, config=EpisodeConfig(inner_loop="sdre"))
     assert not pid.diverged and not sdre.diverged
     assert np.all(np.isfinite(sdre.objectives)) and sdre.scores != pid.scores
+
+
+@flight
+def test_engaged_after_the_reset_the_inversion_flies_from_the_first_step():
+    """A mission builds its gliders reset first and engages the loop after (build_glider):
+    the inertia terms must be there on the first step (with them computed once a second,
+    G was zero for the first second and every mission glider diverged at t = 0.03 s)."""
+    g = Glider()
+    g.reset(InitialState(alt_m=800.0, tas_mps=11.0))
+    ap = Autopilot(g, "sdre")
+    ap.command(Setpoints(airspeed_mps=11.0, bank_rad=math.radians(15.0)))
+    ap.engage(FlightMode.GLIDE, LateralMode.BANK)
+    g.step(1)
+    assert g.get("ap/sdre/in-control") == 1.0
+    assert g.get("ap/sdre/G-pa") > 0.0 and g.get("ap/sdre/G-qe") < 0.0
+    g.step(2 * g.fdm_hz)
+    assert math.isfinite(g.get("fcs/left-aileron-pos-rad")) and g.state().alt_m > 700.0
+
+
+@flight
+def test_paper_sdre_flies_a_short_mission():
+    from pathlib import Path
+
+    from skysurf.config.loader import load_scenario
+    from skysurf.sim.mission import Mission
+
+    path = Path(__file__).parents[2] / "scenarios" / "paper_sdre.toml"
+    sc = load_scenario(path)
+    sc = sc.model_copy(update={"duration_h": 30.0 / 3600.0})
+    result = Mission(sc, path).run()
+    assert result.summary.status == "ok"
+    assert [g.status for g in result.summary.gliders] == ["ok"] * sc.gliders.count

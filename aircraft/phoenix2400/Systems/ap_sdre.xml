@@ -266,9 +266,11 @@
     </switch>
   </channel>
 
-  <!-- terms that change only with the mass or the constants: once a second of simulated
-       time at 120 Hz (the channel runs on the first pass, before anything uses them) -->
-  <channel name="sdre-inertia" execute="ap/sdre/engaged" execrate="120">
+  <!-- terms that change only with the mass or the constants, computed every step: at a
+       lower execrate they stayed 0 until the channel's first pass after engagement, and a
+       glider engaged after its reset (every mission glider) inverted a zero G: NaN
+       surfaces at t = 0.03 s -->
+  <channel name="sdre-inertia" execute="ap/sdre/engaged">
     <!-- inertia terms (English units inside; F and G come out in rad/s^2). JSBSim's
          inertia/ixz-slugs_ft2 is the XML's ixz, which enters its inertia matrix negated:
          the J_xz of the textbook equations (J = [Jx 0 -Jxz; 0 Jy 0; -Jxz 0 Jz]) is its
