@@ -29,7 +29,7 @@ from skysurf.runfolder.rows import (
 )
 from skysurf.runfolder.summary import GliderSummary, Summary, upgrade
 
-__all__ = ["RunFolder", "read_json", "targets_seen_by_several"]
+__all__ = ["RunFolder", "read_json", "read_table", "targets_seen_by_several"]
 
 _TABLES: dict[str, tuple[type, bool]] = {
     names.TELEMETRY: (TelemetryRow, True),
@@ -51,6 +51,51 @@ def read_json(path: Path) -> Any:
         return json.loads(path.read_text(encoding="utf-8"))
     except (OSError, ValueError) as exc:
         raise InputError(path, f"unreadable: {exc}") from None
+
+
+def read_table(path: Path) -> pd.DataFrame:
+    """A parquet table, or an InputError naming it when it is damaged (truncated, emptied,
+    its bytes changed): pyarrow's own error is an OSError or a ValueError of many lines."""
+    import pyarrow as pa
+
+    try:
+        return pd.read_parquet(path)
+    except (OSError, ValueError, pa.ArrowException) as exc:
+        detail = " ".join(str(exc).split())
+        detail = detail if len(detail) <= 120 else detail[:117] + "..."
+        raise InputError(path, f"unreadable table: {detail}") from None
+
+
+def _kind_ok(series: pd.Series, kind: type) -> bool:
+    dt = series.dtype
+    if kind is bool:
+        return pd.api.types.is_bool_dtype(dt)
+    if kind is int:
+        return pd.api.types.is_integer_dtype(dt) and not pd.api.types.is_bool_dtype(dt)
+    if kind is float:
+        return pd.api.types.is_numeric_dtype(dt) and not pd.api.types.is_bool_dtype(dt)
+    return pd.api.types.is_string_dtype(dt) or pd.api.types.is_object_dtype(dt)
+
+
+def _check_types(df: pd.DataFrame, row_type: type, path: Path) -> None:
+    """Each column of a table with rows holds its row type's kind of value (ids are integers,
+    so never NaN; quantities are numbers, never infinite), else an InputError naming the file
+    and the column as its key: the readers compute with them, and a text or NaN id or an
+    infinite strength was a traceback deep inside (found by fuzzing)."""
+    import dataclasses
+
+    import numpy as np
+
+    kinds = {"int": int, "float": float, "bool": bool, "str": str}
+    for f in dataclasses.fields(row_type):
+        kind = kinds[f.type] if isinstance(f.type, str) else f.type
+        col = df[f.name]
+        if not _kind_ok(col, kind):
+            raise InputError(path, f"column of {col.dtype}, not {kind.__name__}", f.name)
+        if kind is float and pd.api.types.is_float_dtype(col.dtype):
+            bad = np.flatnonzero(np.isinf(col.to_numpy()))
+            if len(bad):
+                raise InputError(path, f"infinite in row {int(bad[0])}", f.name)
 
 
 def targets_seen_by_several(detections: pd.DataFrame) -> int:
@@ -129,13 +174,15 @@ class RunFolder:
             if required:
                 raise InputError(p, "missing from the run folder")
             return empty_frame(row_type)
-        df = pd.read_parquet(p)
+        df = read_table(p)
         for col, value in _V1_DEFAULTS.get(name, {}).items():
             if col not in df.columns:
                 df[col] = value
         missing = [c for c in columns(row_type) if c not in df.columns]
         if missing:
             raise InputError(p, f"missing column(s) {', '.join(missing)}")
+        if len(df):
+            _check_types(df, row_type, p)
         return df
 
     @cached_property

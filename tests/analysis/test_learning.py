@@ -3,6 +3,8 @@ gliders aloft, hour by hour, with values worked out by hand."""
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -81,9 +83,9 @@ def test_the_campaign_report_draws_each_strategys_pooled_curve(tmp_path):
             continue
         strategy = run_dir.name.split("_g")[0][2:]
         tel = _telemetry(_glider(1, 0, 3600, [(0, climb_s[strategy])]))
-        for col in columns(TelemetryRow):
-            if col not in tel:
-                tel[col] = 0.0
+        for f in dataclasses.fields(TelemetryRow):
+            if f.name not in tel:
+                tel[f.name] = "" if f.type in ("str", str) else 0.0  # of the column's kind
         tel[list(columns(TelemetryRow))].to_parquet(run_dir / "telemetry.parquet")
     curves = campaign_curves(load_campaign_data(camp))
     assert set(curves) == {f"{s} ({n})" for s in climb_s for n in (2, 3, 4)}

@@ -1,6 +1,10 @@
-"""The fuzz targets share one tally; `pytest -s tests/fuzz` prints it at the end."""
+"""The fuzz targets share one tally; `SKYSURF_FUZZ_TALLY=FILE pytest tests/fuzz -n 0` writes it
+to FILE at the end (target, kind: inputs tried, loaded as valid, refused with a clean error)."""
 
 from __future__ import annotations
+
+import os
+from pathlib import Path
 
 import pytest
 
@@ -10,12 +14,17 @@ TALLY = Tally()
 
 
 @pytest.fixture(scope="session", autouse=True)
-def _print_tally():
+def _write_tally():
     yield
-    if TALLY.tried:
-        print("\nfuzzed bad inputs (target, kind: tried, loaded as valid, clean error):")
-        for line in TALLY.lines():
-            print("  " + line)
-        n = sum(TALLY.tried.values())
-        ok = sum(TALLY.valid.values()) + sum(TALLY.clean.values())
-        print(f"  all: {n} tried of {len(TALLY.tried)} kinds; {ok} valid or a clean error")
+    out = os.environ.get("SKYSURF_FUZZ_TALLY")
+    if out and TALLY.tried:
+        n, valid, clean = (sum(c.values()) for c in (TALLY.tried, TALLY.valid, TALLY.clean))
+        damage = {kind.split(":")[-1] for _, kind in TALLY.tried}
+        targets = {target for target, _ in TALLY.tried}
+        lines = [
+            *TALLY.lines(),
+            f"all: {n} inputs tried, {len(damage)} kinds of damage on {len(targets)} targets"
+            f" ({len(TALLY.tried)} target-kind pairs): {valid} still valid and loaded,"
+            f" {clean} refused with one line naming the file (any other outcome fails its test)",
+        ]
+        Path(out).write_text("\n".join(lines) + "\n", encoding="utf-8")

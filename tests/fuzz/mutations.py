@@ -22,6 +22,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
+import pandas as pd
 import tomli_w
 from hypothesis import HealthCheck, settings
 from hypothesis import strategies as st
@@ -41,6 +42,9 @@ DOC_KINDS = (
 
 BYTE_KINDS = ("truncate", "flip", "empty", "remove_file")
 """The kinds of damage to any file of a folder (a parquet table, say)."""
+
+TABLE_KINDS = ("remove_column", "rename_column", "retype_column", "nan", "inf", "no_rows")
+"""The kinds of damage to a table that is still a valid parquet file."""
 
 
 def fuzz_settings(max_examples: int) -> settings:
@@ -226,6 +230,33 @@ def damaged_bytes(draw, raw: bytes) -> tuple[str, bytes | None]:
         if data:
             data[at] ^= draw(st.integers(1, 255))
     return kind, bytes(data)
+
+
+@st.composite
+def damaged_table(draw, df: Any) -> tuple[str, Any]:
+    """(kind, the damaged DataFrame): a column removed, renamed or turned to text, NaN or an
+    infinity in some rows of a column, or every row gone."""
+    kind = draw(st.sampled_from(TABLE_KINDS))
+    df = df.copy()
+    if kind == "no_rows" or not len(df.columns):
+        return "no_rows", df.iloc[:0]
+    col = draw(st.sampled_from(list(df.columns)))
+    if kind == "remove_column":
+        return kind, df.drop(columns=[col])
+    if kind == "rename_column":
+        return kind, df.rename(columns={col: _renamed(col, draw(st.integers(0, 5)))})
+    if kind == "retype_column":
+        return kind, df.assign(**{col: df[col].astype(str)})
+    if not len(df):
+        return "no_rows", df
+    rows = sorted(set(draw(st.lists(st.integers(0, len(df) - 1), min_size=1, max_size=5))))
+    values = df[col].astype(object)
+    if pd.api.types.is_numeric_dtype(df[col].dtype):
+        values.iloc[rows] = math.nan if kind == "nan" else draw(st.sampled_from(NON_FINITE[1:]))
+        values = values.astype(float)  # an id column of floats, a flag column of numbers
+    else:
+        values.iloc[rows] = None  # a text column with nulls
+    return kind, df.assign(**{col: values})
 
 
 class Tally:

@@ -4,13 +4,17 @@ traceback or a hang."""
 
 from __future__ import annotations
 
+import dataclasses
 import shutil
 
+import pandas as pd
 import pytest
 
 from skysurf.config.loader import bundled_scenarios_dir, load_scenario, parse_scenario
 from skysurf.errors import InputError
 from skysurf.fdm.airframe import bundled_aircraft_dir, load_metadata
+from skysurf.runfolder.folder import RunFolder, read_table
+from skysurf.runfolder.rows import EventRow, WorldRow
 from skysurf.tuning.gains_io import load_gains
 from tests.fuzz.mutations import within
 
@@ -90,3 +94,40 @@ def test_validate_reads_the_airframe_and_the_gains_file(tmp_path, capsys):
     (tmp_path / "tuned" / "g.toml").write_text("autopilot = 3\n")
     assert main(["validate", str(scenario)]) == 2
     assert "g.toml: autopilot: must be a table" in capsys.readouterr().err
+
+
+def _table(rows: dict, name: str, tmp_path):
+    pd.DataFrame(rows).to_parquet(tmp_path / name)
+    return RunFolder(tmp_path, None).table(name)
+
+
+@pytest.mark.parametrize(
+    ("name", "column", "value", "says"),
+    [
+        ("events.parquet", "glider_id", [1, float("nan")], "of float64, not int"),
+        ("world.parquet", "strength_mps", [0.9, float("-inf")], "infinite in row 1"),
+        ("world.parquet", "x_m", ["327.5", "23.4"], "not float"),
+    ],
+    ids=["nan-glider-id", "inf-strength", "text-x"],
+)
+def test_a_run_folder_table_the_fuzzer_broke(tmp_path, name, column, value, says):
+    """A NaN glider id (replay), an infinite thermal strength or a text x (report) was a
+    traceback deep inside the reader; now it is one line naming the file and the column."""
+    row_type = EventRow if name == "events.parquet" else WorldRow
+    good = {"int": 1, "float": 1.0, "str": "thermal", "bool": True}
+    rows = {f.name: [good[f.type]] * 2 for f in dataclasses.fields(row_type)}
+    assert len(_table(rows, name, tmp_path)) == 2  # the undamaged table reads
+    rows[column] = value
+    with pytest.raises(InputError) as err:
+        _table(rows, name, tmp_path)
+    assert err.value.path == str(tmp_path / name) and err.value.key == column
+    assert says in str(err.value) and "\n" not in str(err.value)
+
+
+def test_a_truncated_table_is_one_line_naming_it(tmp_path):
+    good = tmp_path / "t.parquet"
+    pd.DataFrame({"a": [1.0, 2.0]}).to_parquet(good)
+    good.write_bytes(good.read_bytes()[:40])
+    with pytest.raises(InputError, match="unreadable table") as err:
+        read_table(good)
+    assert "\n" not in str(err.value)
