@@ -22,7 +22,10 @@
                                    ap/throttle-mode: 0, ap/climb-throttle-norm, or the loop
   Overridable constants: ap/climb-throttle-norm  fixed throttle of a powered climb [0-1]
   Anti-windup on both loops: hold at a limit while the error pushes into it; reset
-  while the loop is inactive.
+  while the loop is inactive. The pitch loop's integrator also restarts when the throttle
+  mode changes (ap/airspeed-pitch-handover): it holds the pitch trim of the thrust it flew
+  with, a powered climb's ~23 deg, which carried into the glide after a motor cut bled the
+  airspeed below the stall (issue 19, item 7).
 -->
 <system name="ap_airspeed">
   <property value="10"> ap/airspeed-setpoint-mps </property>
@@ -32,6 +35,7 @@
   <property value="0.2"> ap/airspeed-throttle-kp </property>
   <property value="0.05"> ap/airspeed-throttle-ki </property>
   <property value="0.8"> ap/climb-throttle-norm </property>
+  <property value="0"> ap/throttle-mode-last </property>
 
   <channel name="airspeed-on-pitch">
     <summer name="ap/airspeed-error">
@@ -39,10 +43,17 @@
       <input> -ap/airspeed-setpoint-mps </input>
       <output> ap/airspeed-error-mps </output>
     </summer>
+    <fcs_function name="ap/airspeed-pitch-handover-fn">
+      <function> <gt> <abs> <difference> <property> ap/throttle-mode </property>
+                                         <property> ap/throttle-mode-last </property> </difference> </abs>
+                      <value> 0.5 </value> </gt> </function>
+      <output> ap/airspeed-pitch-handover </output>
+    </fcs_function>
     <fcs_function name="ap/airspeed-pitch-trigger">
       <function>
         <ifthen>
-          <gt> <property> ap/airspeed-pitch-active </property> <value> 0.5 </value> </gt>
+          <and> <gt> <property> ap/airspeed-pitch-active </property> <value> 0.5 </value> </gt>
+                <lt> <property> ap/airspeed-pitch-handover </property> <value> 0.5 </value> </lt> </and>
           <or>
             <and> <ge> <property> ap/airspeed-pitch-cmd-rad </property> <property> ap/pitch-max-rad </property> </ge>
                   <gt> <property> ap/airspeed-error-mps </property> <value> 0 </value> </gt> </and>
@@ -111,6 +122,10 @@
       <function> <product> <property> ap/throttle-select </property>
                            <gt> <property> ap/enabled </property> <value> 0.5 </value> </gt> </product> </function>
       <output> ap/throttle-cmd-norm </output>
+    </fcs_function>
+    <fcs_function name="ap/throttle-mode-last-fn">
+      <function> <property> ap/throttle-mode </property> </function>
+      <output> ap/throttle-mode-last </output>
     </fcs_function>
   </channel>
 </system>
