@@ -42,9 +42,9 @@ def dlnt_config(variant: str):
     from skysurf.tuning.dlnt import DLnTConfig
 
     return {
-        "dlnt": DLnTConfig(),
-        "dlnt-history-rank": DLnTConfig(train_on="history", screen="rank"),
-        "dlnt-history": DLnTConfig(train_on="history"),
+        "dlnt": DLnTConfig(network=True),
+        "dlnt-history-rank": DLnTConfig(network=True, train_on="history", screen="rank"),
+        "dlnt-history": DLnTConfig(network=True, train_on="history"),
         "dlnt-no-network": DLnTConfig(network=False),
     }[variant]
 

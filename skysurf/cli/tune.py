@@ -114,7 +114,7 @@ def cmd(args: argparse.Namespace) -> int:
     )
     note = " (no candidate met them: start gains kept)" if r.fallback else ""
     say(f"  step-response bounds {'met' if r.steps_ok else 'NOT met'}{note}")
-    if method == "dlnt":
+    if method == "dlnt" and r.info.get("learning_phases"):
         say(f"  offspring rejected by the classifier: {100 * r.info['rejected_share']:.0f} %")
     say(f"  gains: {s.gains_path}")
     return 0

@@ -15,10 +15,11 @@
    ridge-regression fit of the reward over the buffer) plus a random walk of the same size;
    s_eps x1.5 when the child improves on its parent (dominates it or has a lower reward),
    x0.5 otherwise.
-4. Delayed learning every l_t + d_t evaluations: the history split into two balanced
-   subsets, elite and dominated with respect to the boundary; every ordered pair of them
-   labelled -1 / 0 / +1 by (constrained) dominance; a 2x64 network trained on the
-   concatenated pair of actions (cross-entropy). For the next `d_t` evaluations every
+4. Delayed learning every l_t + d_t evaluations (only with `DLnTConfig.network = True`: off
+   by default, since it measurably changed nothing; docs/results.md): the history split into
+   two balanced subsets, elite and dominated with respect to the boundary; every ordered
+   pair of them labelled -1 / 0 / +1 by (constrained) dominance; a 2x64 network trained on
+   the concatenated pair of actions (cross-entropy). For the next `d_t` evaluations every
    offspring is pre-screened: it is rejected if the network gives more than `reject_p` that
    some elite buffer action dominates it; after `max_tries` proposals the most promising one
    is flown. The share of rejected offspring is logged. Then the boundary is updated.
@@ -80,9 +81,13 @@ class DLnTConfig:
     scalar: str = "aggregate"
     violation_penalty: float = 10.0  # scalar reward per unit of step-bound violation
     classifier: ClassifierConfig = field(default_factory=ClassifierConfig)
-    # The network. False: no delayed learning; the slots it would screen fly the first
-    # proposal, as local search does (the ablation of docs/results.md).
-    network: bool = True
+    # The network (delayed learning and the screen). Off by default: at equal budgets it
+    # made no measurable difference (docs/results.md, "DLnT's network": held-out aggregate
+    # 1.189 +- 0.028 with it, 1.204 +- 0.063 without, budget 60, 5 seeds; training 1.405
+    # against 1.392), and a component that only costs time is not kept on. False: no
+    # learning; the slots it would screen fly their first proposal, as local search does.
+    # True: the paper's DLnT.
+    network: bool = False
     # What it trains on: "buffer" (two balanced halves, buffer_size actions in all, the
     # paper's reading) or "history" (every action flown so far).
     train_on: str = "buffer"

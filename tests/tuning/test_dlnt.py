@@ -13,7 +13,7 @@ from skysurf.tuning.dlnt import DLnT, DLnTConfig
 from skysurf.tuning.reference import OBJECTIVES
 from skysurf.tuning.runner import tune
 
-SMALL = DLnTConfig(n_initial=6, buffer_size=8, l_t=4, d_t=4)
+SMALL = DLnTConfig(n_initial=6, buffer_size=8, l_t=4, d_t=4, network=True)  # the paper's
 
 
 @pytest.fixture(scope="module")
@@ -209,3 +209,11 @@ def test_the_effort_weight_enters_the_scalar_reward():
     assert d.reward(f)[0] == pytest.approx(sum(range(6)) + 2.0 * 6.0)
     with pytest.raises(ValueError, match="effort weight"):
         DLnT(problem, 3, replace(SMALL, scalar="relative_mean"))
+
+
+def test_the_network_is_off_by_default():
+    """docs/results.md: with and without it, DLnT was indistinguishable at equal budgets."""
+    assert DLnTConfig().network is False
+    problem = _Bowl(22)
+    log = DLnT(problem, 3, replace(SMALL, network=DLnTConfig().network)).run()
+    assert problem.flown == ["init"] * 6 + ["local"] * 16 and log.learning_phases == 0
