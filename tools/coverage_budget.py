@@ -10,10 +10,10 @@ seen within the last mean target life. For each run this prints
   the cameras would gain if no ground were seen twice);
 - the fresh rate: the ground that entered a footprint after going unseen for the mean target
   life, km2 per airborne glider-hour, and its share of the swept rate (the rest is ground seen
-  again too soon: circling, flying over a neighbour's fresh track, turns), and of the cells
-  seen again within the life, the share the same glider had seen last (the rest: another
-  glider's ground); the median time between two looks at a cell (looks more than 60 s
-  apart: a footprint's own passage excluded);
+  again too soon: circling, turns, overlapping lanes); the share of the ground under a
+  camera that is under two or more at the same moment (gliders abreast); the median time
+  between two looks at a cell (looks more than 60 s apart: a footprint's own passage
+  excluded);
 - the mean fraction of the region seen within the last mean target life (the chance a target
   alive now has been under a camera), and the unique targets seen.
 
@@ -68,18 +68,16 @@ def budget(run_dir: Path, cell_m: float = 25.0) -> dict:
     targets = run.targets
     life_s = float(targets.life_s.mean()) if len(targets) else 1080.0
     last = np.full((nx, ny), -np.inf)
-    by = np.zeros((nx, ny), dtype=int)  # the glider that saw each cell last
     times = np.sort(tel.t_s.unique())
     dt_s = float(np.median(np.diff(times))) if len(times) > 1 else 1.0
     fresh_cells = 0
     gaps: list[np.ndarray] = []  # a cell's time since its last look, when looked at again
-    again_own = again_other = 0  # cells re-seen within the life, by the same glider or not
+    looks = shared = 0  # cell-ticks under a footprint, and those under two or more at once
     fresh_frac = []
     disks: dict[int, tuple[np.ndarray, np.ndarray]] = {}
     for t, rows in tel.groupby("t_s", sort=True):
-        for gid, x, y, r in zip(
-            rows.glider_id, rows.x_m, rows.y_m, rows.footprint_radius_m, strict=True
-        ):
+        now = []
+        for x, y, r in zip(rows.x_m, rows.y_m, rows.footprint_radius_m, strict=True):
             rc = round(float(r) / cell_m)
             dx, dy = disks.setdefault(rc, _disk(rc))
             i, j = int((x - x0) / cell_m) + dx, int((y - y0) / cell_m) + dy
@@ -87,14 +85,14 @@ def budget(run_dir: Path, cell_m: float = 25.0) -> dict:
             i, j = i[ok], j[ok]
             stale = last[i, j] < t - life_s
             fresh_cells += int(np.count_nonzero(stale))
-            seen_before = ~stale & (last[i, j] < t)  # not this tick: seen earlier in the life
-            own = by[i, j] == gid
             gap = t - last[i, j]
             gaps.append(gap[np.isfinite(gap) & (gap > 60.0)])
-            again_own += int(np.count_nonzero(seen_before & own))
-            again_other += int(np.count_nonzero(seen_before & ~own))
             last[i, j] = t
-            by[i, j] = gid
+            now.append(i * ny + j)
+        if now:
+            _, n = np.unique(np.concatenate(now), return_counts=True)
+            looks += int(n.sum())
+            shared += int(n[n > 1].sum())
         if int(t) % 60 == 0:
             fresh_frac.append(float(np.mean(last >= t - life_s)))
     hours = len(tel) * dt_s / 3600.0
@@ -115,9 +113,7 @@ def budget(run_dir: Path, cell_m: float = 25.0) -> dict:
         "swept_km2_per_h": round(swept_km2 / hours, 2),
         "fresh_km2_per_h": round(fresh_km2 / hours, 2),
         "fresh_of_swept": round(fresh_km2 / swept_km2, 3) if swept_km2 else 0.0,
-        "again_own_share": round(again_own / (again_own + again_other), 3)
-        if again_own + again_other
-        else 0.0,
+        "abreast_share": round(shared / looks, 3) if looks else 0.0,
         "relook_median_s": round(float(np.median(np.concatenate(gaps))), 0) if gaps else 0.0,
         "seen_recently": round(float(np.mean(fresh_frac)), 3) if fresh_frac else 0.0,
         "footprint_m": round(float(tel.footprint_radius_m.mean()), 1),
