@@ -1,5 +1,6 @@
 """The sensor and radio faults: sensor models of the sensed-state layer and radio links that act
-while their :class:`~skysurf.faults.Strike` is active.
+while their fault (a :class:`~skysurf.interfaces.faults.FaultState`, the mission's
+:class:`~skysurf.faults.Strike`) is active.
 
 Each model keeps what it reported at the last instant it was asked, so several senses at one
 instant (guidance, decision, broadcast, manager) read the same values, and a model draws its
@@ -18,7 +19,7 @@ import math
 
 import numpy as np
 
-from skysurf.faults import Strike
+from skysurf.interfaces.faults import FaultState
 from skysurf.interfaces.state import GliderState, SensedState
 
 __all__ = ["GpsDropout", "GpsNoise", "LossyLink", "SilentLink", "VarioBias", "VarioNoise"]
@@ -29,7 +30,7 @@ class VarioBias:
 
     needs_vario = True  # acts on an instrument's reading (the mission adds an ideal one)
 
-    def __init__(self, strike: Strike):
+    def __init__(self, strike: FaultState):
         self.strike = strike
 
     def apply(self, sensed: SensedState, truth: GliderState) -> SensedState:
@@ -45,7 +46,7 @@ class VarioNoise:
     needs_vario = True
     __slots__ = ("_noise", "_rng", "_t_s", "strike")
 
-    def __init__(self, strike: Strike, rng: np.random.Generator):
+    def __init__(self, strike: FaultState, rng: np.random.Generator):
         self.strike, self._rng = strike, rng
         self._t_s, self._noise = math.nan, 0.0
 
@@ -64,7 +65,7 @@ class GpsNoise:
 
     __slots__ = ("_dx", "_dy", "_rng", "_t_s", "strike")
 
-    def __init__(self, strike: Strike, rng: np.random.Generator):
+    def __init__(self, strike: FaultState, rng: np.random.Generator):
         self.strike, self._rng = strike, rng
         self._t_s, self._dx, self._dy = math.nan, 0.0, 0.0
 
@@ -84,7 +85,7 @@ class GpsDropout:
 
     __slots__ = ("_fix", "strike")
 
-    def __init__(self, strike: Strike):
+    def __init__(self, strike: FaultState):
         self.strike = strike
         self._fix: tuple[float, float, float, float] | None = None
 
@@ -99,7 +100,7 @@ class GpsDropout:
 class SilentLink:
     """The glider neither sends nor hears while the fault acts."""
 
-    def __init__(self, strike: Strike):
+    def __init__(self, strike: FaultState):
         self.strike = strike
 
     def drops(self) -> bool:
@@ -110,7 +111,7 @@ class LossyLink:
     """Each message the glider sends or should hear is lost with probability ``value`` while
     the fault acts (one draw per message, from the fault's own stream)."""
 
-    def __init__(self, strike: Strike, rng: np.random.Generator):
+    def __init__(self, strike: FaultState, rng: np.random.Generator):
         self.strike, self._rng = strike, rng
 
     def drops(self) -> bool:
