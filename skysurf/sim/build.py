@@ -93,6 +93,7 @@ class GliderRun:
     tuner: Any = None  # skysurf.tuning.periodic.PeriodicTuner when [tuning] is enabled
     sensor: StateSensor = field(default_factory=StateSensor)  # truth -> the brain's view
     radio: RadioCounts = field(default_factory=lambda: RadioCounts())  # with radio faults
+    heard_ids: frozenset[int] = frozenset()  # the gliders whose broadcast it heard last tick
     control: ControlWatch | None = None  # the on-board roll-tracking check (skysurf.sim.health)
 
     @property

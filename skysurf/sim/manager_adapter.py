@@ -3,6 +3,12 @@
 The manager's decisions are the pure functions of :mod:`skysurf.cooperation.manager`; this
 adapter feeds them the gliders' statuses (from their sensed states, as broadcast) within the
 leader's radio component, applies the assignments to the pilots and logs them.
+
+A loss is learnt from silence, as a real manager would: a glider the leader has not heard
+(its broadcast delivered to the leader by the radio, relays and radio faults included) for
+``[soaring] manager_silence_s`` is declared lost and its area re-divided, whatever the reason
+(retired, out of range, a dead radio). A glider declared lost and heard again rejoins: the
+manager divides the area afresh at level 1 among the gliders it manages.
 """
 
 from __future__ import annotations
@@ -24,8 +30,10 @@ class ManagerAdapter:
     """The global manager in the loop (levels 1-3, takeover, loss, leader election).
 
     It decides on what the gliders broadcast (their status), within the leader's radio
-    component: gliders out of range keep their assignment until they are heard again.
-    The decisions themselves are the pure functions of skysurf.cooperation.manager.
+    component: a glider the leader has not heard for ``manager_silence_s`` is lost (its area
+    re-divided; it keeps flying its last assignment), and rejoins at a level-1 division when
+    heard again. The decisions themselves are the pure functions of
+    skysurf.cooperation.manager.
     """
 
     def __init__(self, mission: Mission):
@@ -38,14 +46,24 @@ class ManagerAdapter:
         self.soaring: set[int] = set()
         self.started: list[int] = []
         self.ended: list[int] = []
+        self.silence_s = mission.scenario.soaring.manager_silence_s
+        self.heard_s = {gr.id: 0.0 for gr in mission.runs}  # when the manager last heard each
+        self.hears_s = {gr.id: 0.0 for gr in mission.runs}  # when each last heard anyone
         statuses = self._statuses()
         self.areas, self.assignments = mgr.level1_from_roi(statuses, mission.region, self.rho)
         self._apply(self.assignments, 0.0, "level 1: initial assignment")
 
     def _statuses(self):
+        """The managed gliders' statuses (every flying one before the first assignment).
+
+        A managed glider the sim has retired stays managed, at its last state, until the
+        manager has not heard it for the timeout: the manager never reads the sim's status.
+        """
         out = []
+        managed = getattr(self, "assignments", None)
         for gr in self.m.runs:
-            if gr.status != "ok":
+            wanted = gr.status == "ok" if managed is None else gr.id in managed
+            if not wanted:
                 continue
             s, p = gr.sensed(), gr.pilot
             out.append(
@@ -57,9 +75,7 @@ class ManagerAdapter:
                     s.battery_soc,
                     p.state,
                     p.task,
-                    self.assignments[gr.index + 1].area_index
-                    if hasattr(self, "assignments")
-                    else 0,
+                    managed[gr.id].area_index if managed and managed.get(gr.id) else 0,
                     len(gr.targets_seen),
                     len(gr.updrafts_detected),
                     p.sub_mission_done,
@@ -67,10 +83,17 @@ class ManagerAdapter:
             )
         return out
 
-    def _apply(self, assignments, t_s: float, reason: str) -> None:
+    def _apply(self, assignments, t_s: float, reason: str, *, old_areas=None) -> None:
+        """Hand each glider its assignment where it changed: another assignment or, after a
+        re-division (``old_areas``: the areas before it), another polygon under the same area
+        index."""
         old = getattr(self, "assignments", {})
         for gid, a in assignments.items():
-            if old.get(gid) == a and t_s > 0.0:
+            same = old.get(gid) == a and t_s > 0.0
+            if same and old_areas is not None:
+                i = a.area_index
+                same = i < len(old_areas) and old_areas[i].equals(self.areas[i])
+            if same:
                 continue
             gr = self.m.runs[gid - 1]
             if gr.status != "ok":
@@ -94,30 +117,61 @@ class ManagerAdapter:
         elif tr.from_state in SOARING and tr.to_state not in SOARING and gid in self.soaring:
             self.ended.append(gid)
 
+    def _hear(self, t_s: float, leader: int | None) -> tuple[list[int], list[int]]:
+        """Who the leader heard this tick: returns the managed gliders silent for longer than
+        the timeout (lost) and the unmanaged ones heard again (back)."""
+        if leader is None:
+            return [], []
+        heard = {leader, *self.m.runs[leader - 1].heard_ids}
+        for gid in heard:
+            self.heard_s[gid] = t_s
+        lost = [g for g in self.assignments if t_s - self.heard_s[g] > self.silence_s]
+        back = [g for g in sorted(heard) if g not in self.assignments]  # all of them fly
+        return lost, back
+
     def tick(self, t_s: float) -> None:
         mgr = self.mgr
         live = [gr for gr in self.m.runs if gr.status == "ok"]
-        lost = [gid for gid in self.assignments if self.m.runs[gid - 1].status != "ok"]
         if not live:
             return
         pos = [(g.glider.state().x_m, g.glider.state().y_m, g.glider.state().alt_m) for g in live]
         labels = radio.components(pos, self.m.scenario.soaring.radio_range_m)
         ids = [g.index + 1 for g in live]
-        leaders = mgr.elect_leader(ids, dict(zip(ids, labels, strict=True)), self.leader)
+        for g in live:
+            if g.heard_ids:
+                self.hears_s[g.id] = t_s
+        # a glider that has heard nobody for the timeout cannot lead (a dead radio)
+        can_lead = [g for g in ids if t_s - self.hears_s[g] <= self.silence_s] or ids
+        by_id = dict(zip(ids, labels, strict=True))
+        leaders = mgr.elect_leader(can_lead, {g: by_id[g] for g in can_lead}, self.leader)
         leader = min(leaders.values()) if self.leader not in leaders.values() else self.leader
         if leader != self.leader:
             self.m.recorder.event(
                 t_s, leader, "leader", reason=(f"elected leader (previous: {self.leader})")
             )
             self.leader = leader
+        lost, back = self._hear(t_s, leader)
         for gid in lost:
-            statuses = [*self._statuses(), self._lost_status(gid)]
+            statuses = [*(s for s in self._statuses() if s.id != gid), self._lost_status(gid)]
+            old_areas = self.areas
             self.areas, new = mgr.on_glider_lost_with_areas(
                 statuses, self.assignments, gid, self.m.region, self.rho
             )
             self.assignments.pop(gid, None)
             self.soaring.discard(gid)
-            self._apply(new, t_s, f"glider {gid} lost: areas reassigned")
+            silent = t_s - self.heard_s[gid]
+            self._apply(
+                new,
+                t_s,
+                f"glider {gid} lost (silent {silent:.0f} s): areas reassigned",
+                old_areas=old_areas,
+            )
+        if back:
+            self.assignments.update({g: None for g in back})  # managed again from now on
+            statuses = self._statuses()
+            self.areas, new = mgr.level1_from_roi(statuses, self.m.region, self.rho)
+            self.assignments = {}
+            self._apply(new, t_s, f"glider {', '.join(map(str, back))} heard again: level 1")
         reach = {
             g.index + 1
             for g, lab in zip(live, labels, strict=True)

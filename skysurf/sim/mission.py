@@ -484,6 +484,9 @@ class Mission:
         deliver what the gliders broadcast within their radio components."""
         live = [gr for gr in self.runs if gr.status == "ok"]
         self.constraints.ticks += 1
+        for gr in self.runs:
+            if gr.status != "ok":
+                gr.heard_ids = frozenset()  # a retired glider hears nothing
         if not live:
             return
         states = [gr.glider.state() for gr in live]
@@ -503,6 +506,7 @@ class Mission:
         lift_messages = 0
         for i, gr in enumerate(live):
             peers = [o for j, o in enumerate(live) if j != i and labels[j] == labels[i]]
+            gr.heard_ids = frozenset(o.id for o in peers)
             gr.pilot.receive_traffic(
                 [reports[j] for j in range(len(live)) if j != i and labels[j] == labels[i]]
             )
@@ -543,6 +547,7 @@ class Mission:
                 for j, o in enumerate(live)
                 if j != i and labels[j] == labels[i] and through(o, gr)
             ]
+            gr.heard_ids = frozenset(r.glider_id for r in heard)
             gr.pilot.receive_traffic(heard)
             if MessageKind.LIFT in shares:
                 for feature in gr.pilot.take_outbox():

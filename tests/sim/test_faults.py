@@ -9,6 +9,7 @@ the others hear it) are captured on the way.
 
 from __future__ import annotations
 
+import dataclasses
 import math
 
 import numpy as np
@@ -38,9 +39,16 @@ def _scenario(faults, seed=2, minutes=5.0, strategy="proposed-rho1"):
     return parse_scenario(data)
 
 
-def _fly(sc, tmp_path):
-    """Fly ``sc``, capturing every broadcast; write and re-open its run folder."""
+def _fly(sc, tmp_path, snap_at_s=None):
+    """Fly ``sc``, capturing every broadcast (and each glider's radio counts at
+    ``snap_at_s`` into ``m.snap``); write and re-open its run folder."""
     m = Mission(sc)
+    m.snap = {}
+
+    def progress(t_s):
+        if snap_at_s is not None and abs(t_s - snap_at_s) < 1e-9:
+            m.snap = {gr.id: dataclasses.replace(gr.radio) for gr in m.runs}
+
     sent: list[tuple[int, float, float, float]] = []
     for gr in m.runs:
         inner = gr.pilot.broadcast
@@ -50,7 +58,7 @@ def _fly(sc, tmp_path):
             return _inner(s)
 
         gr.pilot.broadcast = capture
-    r = m.run()
+    r = m.run(progress)
     out = write_run(m, r, tmp_path / "run", dump_scenario(sc), pd.Timestamp.now("UTC"))
     folder = RunFolder.open(out)
     bc = pd.DataFrame(sent, columns=["glider_id", "t_s", "x_m", "y_m"]).drop_duplicates()
@@ -154,6 +162,8 @@ def test_mission_a_is_degraded_and_its_folder_complete(mission_a):
 # ---- mission B: vario noise and a GPS dropout on glider 1, a silent radio on glider 2 ------
 
 NOISE_MPS = 1.0
+SILENT_UNTIL_S = 200.0
+LOST_AT_S = 250.0
 
 
 @pytest.fixture(scope="module")
@@ -161,9 +171,12 @@ def mission_b(tmp_path_factory):
     faults = [
         {"glider": 1, "kind": "vario_noise", "at_s": T_ON, "until_s": T_OFF, "value": NOISE_MPS},
         {"glider": 1, "kind": "gps_dropout", "at_s": 120.0, "until_s": 180.0},
-        {"glider": 2, "kind": "radio_silent", "at_s": 0.0},
+        {"glider": 2, "kind": "radio_silent", "at_s": 0.0, "until_s": SILENT_UNTIL_S},
+        {"glider": 2, "kind": "lost", "at_s": LOST_AT_S},
     ]
-    return _fly(_scenario(faults), tmp_path_factory.mktemp("b"))
+    return _fly(
+        _scenario(faults), tmp_path_factory.mktemp("b"), snap_at_s=SILENT_UNTIL_S - 1.0
+    )  # its last silent tick
 
 
 def test_vario_noise_shows_its_sigma_in_the_brain_s_netto(mission_b):
@@ -189,12 +202,39 @@ def test_a_gps_dropout_holds_the_last_fix_and_the_fix_returns(mission_b):
     assert (after.ex == 0.0).all() and (after.ey == 0.0).all()  # the fix is back
 
 
-def test_a_silent_radio_delivers_nothing(mission_b):
+def test_a_silent_radio_delivers_nothing_and_the_manager_re_divides_after_its_timeout(
+    mission_b,
+):
     m, r, _, _ = mission_b
-    silent, other = m.runs[1].radio, m.runs[0].radio
+    silent, other = m.snap[2], m.snap[1]  # while it was silent
     assert silent.sent > 100 and silent.delivered == 0 and silent.heard == 0
     assert other.sent > 100 and other.delivered == 0  # its only peer hears nothing
-    assert r.summary.constraints.lift_messages_delivered == 0
+    assert m.runs[1].radio.delivered > 0  # and after until_s it talks again
+    ev = r.frames["events"]
+    asg = ev[ev.kind == "assignment"]
+    timeout = m.scenario.soaring.manager_silence_s
+    lost = asg[asg.reason.str.contains("glider 2 lost") & (asg.t_s < SILENT_UNTIL_S)]
+    # the leader (glider 1) last heard glider 2 at t = 0: lost at the first tick past the timeout
+    assert lost.t_s.tolist() == [timeout + 1.0] and set(lost.glider_id) == {1}
+    assert "silent 31 s" in lost.reason.iloc[0]
+    back = asg[asg.reason.str.contains("heard again")]
+    assert set(back.t_s) == {SILENT_UNTIL_S} and set(back.glider_id) == {1, 2}
+    assert (back.t_s < LOST_AT_S).all()  # it flew on, silent, until it was heard again
+
+
+def test_a_lost_glider_is_retired_and_the_manager_re_divides_after_the_silence(mission_b):
+    m, r, folder, _ = mission_b
+    g2 = r.summary.glider(2)
+    assert g2.status == "lost" and g2.ended_at_s == LOST_AT_S
+    tel = r.frames["telemetry"]
+    rows = tel[tel.glider_id == 2].t_s
+    assert rows.max() == LOST_AT_S - 1.0 and len(rows) == LOST_AT_S - 1.0  # kept, to its loss
+    ev = r.frames["events"]
+    again = ev[(ev.kind == "assignment") & ev.reason.str.contains("glider 2 lost")]
+    timeout = m.scenario.soaring.manager_silence_s
+    assert again.t_s.tolist()[-1] == LOST_AT_S + timeout  # last heard at 249 s
+    assert set(m.manager.assignments) == {1}
+    assert folder.summary.faults[3].started_s == folder.summary.faults[3].ended_s == LOST_AT_S
 
 
 def test_mission_b_is_degraded_and_its_folder_complete(mission_b):
@@ -204,7 +244,31 @@ def test_mission_b_is_degraded_and_its_folder_complete(mission_b):
         ("vario_noise", T_ON),
         ("gps_dropout", 120.0),
         ("radio_silent", 1.0),
+        ("lost", LOST_AT_S),
     ]
+    assert folder.summary.faults[2].ended_s == SILENT_UNTIL_S
+
+
+def test_two_gliders_lost_at_once_are_both_re_divided_at_the_timeout(tmp_path):
+    """Gliders 2 and 3 of 3 lost at the same tick: last heard at 59 s, both are declared lost
+    at the same tick past the timeout (one re-division after the other) and glider 1, the
+    leader, is left with the whole area."""
+    data = _scenario([]).model_dump()
+    data["gliders"]["count"] = 3
+    data["duration_h"] = 100.0 / 3600.0
+    data["faults"] = [{"glider": g, "kind": "lost", "at_s": 60.0} for g in (2, 3)]
+    m, r, folder, _ = _fly(parse_scenario(data), tmp_path)
+    _folder_complete(folder, r)
+    assert [g.status for g in r.summary.gliders] == ["ok", "lost", "lost"]
+    ev = r.frames["events"]
+    asg = ev[ev.kind == "assignment"]
+    timeout = m.scenario.soaring.manager_silence_s
+    for g in (2, 3):
+        lost = asg[asg.reason.str.contains(f"glider {g} lost")]
+        assert lost.t_s.tolist() == [59.0 + timeout + 1.0], g
+    assert set(m.manager.assignments) == {1}
+    (area,) = m.manager.areas
+    assert area.area == pytest.approx(m.region.area)
 
 
 # ---- validation ------------------------------------------------------------------------------

@@ -452,6 +452,11 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
     leaders = ev[ev.kind == "leader"]
     assert leaders.glider_id.iloc[0] == 1 and leaders.glider_id.iloc[-1] != 1
     assert 1 not in m.manager.assignments
+    # the manager learns of the loss from silence: glider 1 was last heard at 89 s (as the
+    # leader), its area re-divided at the first tick past the 30 s timeout
+    asg = ev[(ev.kind == "assignment") & ev.reason.str.contains("glider 1 lost")]
+    assert set(asg.t_s) == {120.0} and 2 in set(asg.glider_id)
+    assert "silent 31 s" in asg.reason.iloc[0]
     assert sum(p.area for p in m.manager.areas) == pytest.approx(m.region.area)
     assert len(m.manager.areas) == 2
     tel = r.frames["telemetry"]
