@@ -341,6 +341,7 @@ class Mission:
         if retiring is not None:
             gr.status, gr.ended_at_s = retiring.kind.name, t_s
             self.loop.retire_quietly(gr.index)
+            self.faults.flight_ended(gr)  # its other faults end with its flight
         if gr.status == "ok" and gr.control is not None:
             bank_cmd = gr.glider.get("ap/bank-cmd-rad")
             if gr.control.update(t_s, bank_cmd, gr.sensed().roll_rad):

@@ -257,6 +257,7 @@ def test_two_gliders_lost_at_once_are_both_re_divided_at_the_timeout(tmp_path):
     data["gliders"]["count"] = 3
     data["duration_h"] = 100.0 / 3600.0
     data["faults"] = [{"glider": g, "kind": "lost", "at_s": 60.0} for g in (2, 3)]
+    data["faults"].append({"glider": 3, "kind": "vario_bias", "at_s": 10.0, "value": 0.5})
     m, r, folder, _ = _fly(parse_scenario(data), tmp_path)
     _folder_complete(folder, r)
     assert [g.status for g in r.summary.gliders] == ["ok", "lost", "lost"]
@@ -269,6 +270,15 @@ def test_two_gliders_lost_at_once_are_both_re_divided_at_the_timeout(tmp_path):
     assert set(m.manager.assignments) == {1}
     (area,) = m.manager.areas
     assert area.area == pytest.approx(m.region.area)
+    # glider 3's other fault ends with its flight, not at the mission's end
+    bias = folder.summary.faults[2]
+    assert (bias.kind, bias.started_s, bias.ended_s) == ("vario_bias", 10.0, 60.0)
+    ends = ev[(ev.kind == "fault_end") & (ev.glider_id == 3)]
+    assert ends.t_s.tolist() == [60.0, 60.0]
+    assert ends.reason.tolist() == [
+        "lost: the glider is retired",
+        "vario_bias: the glider's flight ended",
+    ]
 
 
 # ---- validation ------------------------------------------------------------------------------
