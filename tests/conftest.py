@@ -12,6 +12,10 @@ otherwise the tables below place it by path and name, and what is left is ``unit
 tier is checked, not trusted: a ``unit`` test that builds a JSBSim FDM in this process fails
 with a message saying to mark it ``flight`` (a test that starts a flying ``skysurf`` command
 in a subprocess is placed by the tables). ``pytest -q`` runs every tier.
+
+A test marked ``long`` as well (a whole bundled scenario flown to its end, many CPU-minutes)
+is skipped unless pytest is given ``--long``: CI does not run it, anyone can
+(``python -m pytest -q --long tests/sim/test_faults_scenario.py``).
 """
 
 from __future__ import annotations
@@ -111,7 +115,10 @@ def pytest_collection_modifyitems(config, items):
     # fixture run on one worker, so that the fixture (a mission, a campaign, a rendered
     # report) is built once, not once per worker
     grouped = config.pluginmanager.hasplugin("xdist")
+    skip_long = pytest.mark.skip(reason="a long flight: run it with --long")
     for item in items:
+        if item.get_closest_marker("long") and not config.getoption("--long"):
+            item.add_marker(skip_long)
         tier = tier_of(item)
         item.stash[_TIER] = tier
         if not item.get_closest_marker(tier):
@@ -159,6 +166,12 @@ def pytest_addoption(parser):
         metavar="N",
         help="list the N tests that used the most CPU (setup and call, subprocesses and"
         " campaign workers included): the CI budget, whatever the machine's load",
+    )
+    parser.addoption(
+        "--long",
+        action="store_true",
+        help="also run the tests marked long (a bundled scenario flown to its end, many"
+        " CPU-minutes; CI skips them)",
     )
 
 
