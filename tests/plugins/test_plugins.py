@@ -110,5 +110,7 @@ def test_an_unknown_strategy_is_one_line_listing_the_registered_names(site, tmp_
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1, r.stderr
-    assert "unknown strategy 'nope'; registered: proposed-rho1, proposed-rho0," in lines[0]
-    assert lines[0].endswith("oracle, flock, flock-maccready, flock-slowest, best-glide")
+    from skysurf.cooperation.strategies import STRATEGIES
+
+    built_in = ", ".join(STRATEGIES.names())  # this process has no plug-in
+    assert f"unknown strategy 'nope'; registered: {built_in}, best-glide" in lines[0]
