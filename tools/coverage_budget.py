@@ -30,7 +30,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from skysurf.runfolder import RunFolder
+from skysurf.runfolder import RunFolder, run_dirs
 
 FAMILIES = {
     "follow_coverage": "coverage",
@@ -42,14 +42,6 @@ FAMILIES = {
     "chase_lift": "soaring",
     "engine": "engine",
 }
-
-
-def run_dirs(paths: list[str]) -> list[Path]:
-    """Run folders: each argument, or the runs/ of a campaign folder."""
-    out = []
-    for p in map(Path, paths):
-        out += sorted(d for d in (p / "runs").iterdir()) if (p / "runs").is_dir() else [p]
-    return out
 
 
 def _disk(radius_cells: int) -> tuple[np.ndarray, np.ndarray]:

@@ -26,15 +26,7 @@ from pathlib import Path
 import numpy as np
 
 from skysurf.analysis.lift_detection import DetectionCounts, core_centring_s, detection_counts
-from skysurf.runfolder import RunFolder
-
-
-def run_dirs(paths: list[str]) -> list[Path]:
-    """Run folders: each argument, or the runs/ of a campaign folder."""
-    out = []
-    for p in map(Path, paths):
-        out += sorted((p / "runs").iterdir()) if (p / "runs").is_dir() else [p]
-    return out
+from skysurf.runfolder import RunFolder, run_dirs
 
 
 def _row(key, c: DetectionCounts, runs: int) -> str:

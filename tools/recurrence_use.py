@@ -16,17 +16,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from skysurf.runfolder import RunFolder
+from skysurf.runfolder import RunFolder, run_dirs
 
 SOARING = ("first_turn", "exploit", "chase_lift")
-
-
-def run_dirs(paths: list[str]) -> list[Path]:
-    """Run folders: each argument, or the runs/ of a campaign folder."""
-    out = []
-    for p in map(Path, paths):
-        out += sorted(d for d in (p / "runs").iterdir()) if (p / "runs").is_dir() else [p]
-    return out
 
 
 def source_thermals(run: RunFolder) -> set[int]:

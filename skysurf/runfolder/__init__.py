@@ -26,6 +26,7 @@ from skysurf.runfolder.summary import (
 _LAZY = {
     "RunFolder": "folder",
     "read_json": "folder",
+    "run_dirs": "folder",
     "targets_seen_by_several": "folder",
     "DetectionRow": "rows",
     "EventRow": "rows",
@@ -61,6 +62,7 @@ __all__ = [
     "frame",
     "names",
     "read_json",
+    "run_dirs",
     "targets_seen_by_several",
     "upgrade",
     "write_atomic",

@@ -29,7 +29,7 @@ from skysurf.runfolder.rows import (
 )
 from skysurf.runfolder.summary import GliderSummary, Summary, upgrade
 
-__all__ = ["RunFolder", "read_json", "read_table", "targets_seen_by_several"]
+__all__ = ["RunFolder", "read_json", "read_table", "run_dirs", "targets_seen_by_several"]
 
 _TABLES: dict[str, tuple[type, bool]] = {
     names.TELEMETRY: (TelemetryRow, True),
@@ -96,6 +96,15 @@ def _check_types(df: pd.DataFrame, row_type: type, path: Path) -> None:
             bad = np.flatnonzero(np.isinf(col.to_numpy()))
             if len(bad):
                 raise InputError(path, f"infinite in row {int(bad[0])}", f.name)
+
+
+def run_dirs(paths: list[str] | list[Path]) -> list[Path]:
+    """The run folders named on a command line: each path itself, or, for a campaign folder,
+    the runs in its ``runs/``, sorted."""
+    out: list[Path] = []
+    for p in map(Path, paths):
+        out += sorted((p / "runs").iterdir()) if (p / "runs").is_dir() else [p]
+    return out
 
 
 def targets_seen_by_several(detections: pd.DataFrame) -> int:
