@@ -150,6 +150,9 @@ class Pilot:
         # decides and keeps its maps and messages, but plans no hops and commands nothing
         self.flies = True
         self._alt_history: deque[float] = deque(maxlen=int(cfg.thresholds.weak_window_s) + 1)
+        # since when the motor has been commanded on without a break (None: it is off, or a
+        # separation pause holds it): only such a span can show that the motor gives no climb
+        self._motor_on_since_s: float | None = None
         # the motor's health as the brain judges it: failed once a powered climb gave no
         # climb over a whole weak-lift window (it is never told; it stays failed)
         self.motor_failed = False
@@ -396,7 +399,16 @@ class Pilot:
         elif self.state is SoarState.EXPLOIT:
             self._report_climb(s)
         self._plan_hop(s)
+        self._note_motor(s)
         return self.transitions_since(s.t_s)
+
+    def _note_motor(self, s: SensedState) -> None:
+        """Whether the command flown next asks for the motor (the engine state, not paused
+        for separation), and since when without a break."""
+        if self.state is not SoarState.ENGINE or self.guard.motor_paused:
+            self._motor_on_since_s = None
+        elif self._motor_on_since_s is None:
+            self._motor_on_since_s = s.t_s
 
     def _plan_hop(self, s: SensedState) -> None:
         """HwH and the separation check for what is flown next (skipped while another flies
@@ -415,6 +427,7 @@ class Pilot:
         self._on_leave(s, to)
         self._switch(s, to, reason)
         self._plan_hop(s)
+        self._note_motor(s)
         return self.transitions[-1:]
 
     def _priority_at(self, t_s: float) -> Callable[[], np.ndarray]:
@@ -452,7 +465,9 @@ class Pilot:
         climb, full = self._climb_avg()
         in_state = s.t_s - self.state_since_s
         full = full and in_state >= self.cfg.thresholds.weak_window_s
-        if self.state is SoarState.ENGINE and full and climb <= 0.0:
+        on = self._motor_on_since_s
+        motor_window = on is not None and s.t_s - on >= self.cfg.thresholds.weak_window_s
+        if self.state is SoarState.ENGINE and full and motor_window and climb <= 0.0:
             self.motor_failed = True
         orbit_done = self._orbit is not None and self._orbit.complete
         dist, at = self._mapped_lift(s)
