@@ -649,6 +649,8 @@ class TuningConfig(_Section):
     channel: TuningChannel = "all"  # the gains tuned
     method: Str = "dlnt"  # a registered tuning method (skysurf.tuning.methods)
     budget: Int = Field(40, ge=1)  # episodes flown per tuning
+    # the goal: aggregate tracking error + effort_weight x control effort (0: tracking only)
+    effort_weight: Float = Field(0.0, ge=0.0)
 
     @field_validator("method")
     @classmethod

@@ -227,6 +227,7 @@ def _tuner(sc, name: str):
         channel=t.channel,
         method=t.method,
         budget=t.budget,
+        effort_weight=t.effort_weight,
         seed=sc.seed,
     )
     return PeriodicTuner(cfg, name=name)

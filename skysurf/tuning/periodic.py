@@ -5,6 +5,7 @@ The mission loop calls `PeriodicTuner.maybe_tune(t_s, autopilot)` as often as it
 gains and operating point (altitude, commanded airspeed), tunes a copy of the airframe in a
 separate JSBSim sandbox (the live FDM is never stepped or reset by it), and writes the new
 gains into the live autopilot only if they beat the actual gains on the sandbox reference
+(aggregate tracking error, plus `effort_weight` x control effort if the scenario weighs it)
 and still meet the step-response bounds. Everything is seeded from the config's seed and
 the horizon index, so a mission with the same seed retunes identically. Tuning blocks the
 caller: about budget x 0.2 s of wall time per horizon (plus 0.6 s per step check).
@@ -12,6 +13,7 @@ caller: about budget x 0.2 s of wall time per horizon (plus 0.6 s per step check
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 
 from skysurf.autopilot.autopilot import Autopilot
@@ -30,6 +32,7 @@ class PeriodicTuningConfig:
     channel: str = "all"
     method: str = "dlnt"
     budget: int = 40
+    effort_weight: float = 0.0  # the goal's weight on control effort (0: tracking only)
     seed: int = 1
     check_steps: bool = True
     min_improvement: float = 0.0  # relative gain on the reference needed to retune
@@ -46,6 +49,8 @@ class PeriodicTuningConfig:
             raise ValueError("period_s must be positive")
         if self.budget < 1:
             raise ValueError("budget must be at least 1")
+        if not (self.effort_weight >= 0.0 and math.isfinite(self.effort_weight)):
+            raise ValueError(f"effort_weight must be finite and >= 0, not {self.effort_weight}")
         if self.channel not in CHANNELS:
             raise ValueError(f"unknown channel {self.channel!r}")
         try:
@@ -63,8 +68,8 @@ class TuningEvent:
     t_s: float
     horizon: int
     accepted: bool
-    before: float  # aggregate tracking error of the actual gains on the sandbox reference
-    after: float  # of the tuned gains
+    before: float  # the goal (aggregate tracking error + effort_weight x effort) of the
+    after: float  # actual gains and of the tuned gains on the sandbox reference
     gains: dict = field(default_factory=dict)
     reason: str = ""
 
@@ -111,8 +116,9 @@ class PeriodicTuner:
             reference=ref,
             episode=EpisodeConfig(fdm_hz=glider.fdm_hz, inner_loop=autopilot.inner_loop.name),
             check_steps=cfg.check_steps,
+            effort_weight=cfg.effort_weight,
         )
-        before, after = result.start_train_aggregate, result.train_aggregate
+        before, after = result.start_train_goal, result.train_goal
         accept = (
             result.improved and result.steps_ok and after < before * (1.0 - cfg.min_improvement)
         )

@@ -27,6 +27,7 @@ class Selection:
     train_aggregate: float
     steps: list[dict]
     checked: int  # candidates whose step responses were flown
+    train_effort: float = math.nan
 
     @property
     def steps_ok(self) -> bool:
@@ -65,7 +66,9 @@ def select_best(
             checked += 1
             if not all(s["ok"] for s in steps):
                 continue
-        return Selection(int(row["eval"]), gains, float(row["aggregate"]), steps, checked)
+        return Selection(
+            int(row["eval"]), gains, float(row["aggregate"]), steps, checked, float(row["effort"])
+        )
     start = {n: float(problem.start_gains[n]) for n in names}
     hz, loop = problem.episode.fdm_hz, problem.episode.inner_loop
     steps = (
@@ -96,6 +99,9 @@ class TuningResult:
     episode_wall_s: float  # mean wall time of one episode
     step_check_wall_s: float = 0.0  # mean wall time of one evaluation's step tests
     info: dict = field(default_factory=dict)  # method-specific, deterministic
+    effort_weight: float = 0.0  # the goal's weight on control effort (0: tracking only)
+    train_effort: float = math.nan  # control effort of the best gains, training reference
+    start_train_effort: float = math.nan  # of the start gains
 
     @property
     def steps_ok(self) -> bool:
@@ -105,10 +111,24 @@ class TuningResult:
     def fallback(self) -> bool:
         return self.best_eval < 0
 
+    def _goal(self, aggregate: float, effort: float) -> float:
+        return aggregate + self.effort_weight * effort if self.effort_weight else aggregate
+
+    @property
+    def train_goal(self) -> float:
+        """What the selection minimised, for the best gains: aggregate tracking error plus
+        `effort_weight` x effort on the training reference (the aggregate when the weight is 0)."""
+        return self._goal(self.train_aggregate, self.train_effort)
+
+    @property
+    def start_train_goal(self) -> float:
+        """The same goal for the start gains."""
+        return self._goal(self.start_train_aggregate, self.start_train_effort)
+
     @property
     def improved(self) -> bool:
-        """The best gains beat the start gains on the training reference."""
-        return not self.fallback and self.train_aggregate < self.start_train_aggregate
+        """The best gains beat the start gains on the goal, training reference."""
+        return not self.fallback and self.train_goal < self.start_train_goal
 
     def to_pandas(self):
         return self.history.copy()
@@ -124,6 +144,9 @@ class TuningResult:
             "fallback": self.fallback,
             "train_aggregate": self.train_aggregate,
             "start_train_aggregate": self.start_train_aggregate,
+            "effort_weight": self.effort_weight,
+            "train_effort": self.train_effort,
+            "start_train_effort": self.start_train_effort,
             "steps_ok": self.steps_ok,
             "step_candidates_checked": self.checked,
             "steps": self.steps,

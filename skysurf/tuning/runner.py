@@ -74,7 +74,8 @@ def tune(
     checks = problem.check_wall_s
     sel = select_best(problem, shortlist=shortlist, check_steps=check_steps)
     start = {n: float(problem.start_gains[n]) for n in problem.space.names}
-    start_agg = problem.fly(start, reference).aggregate
+    start_ep = problem.fly(start, reference)
+    start_agg = start_ep.aggregate
     walls = problem.episode_wall_s
     return TuningResult(
         method=method,
@@ -93,4 +94,7 @@ def tune(
         episode_wall_s=sum(walls) / len(walls) if walls else 0.0,
         step_check_wall_s=sum(checks) / len(checks) if checks else 0.0,
         info=info,
+        effort_weight=float(effort_weight),
+        train_effort=sel.train_effort if sel.eval_index >= 0 else start_ep.scores["effort"],
+        start_train_effort=start_ep.scores["effort"],
     )
