@@ -10,7 +10,9 @@ One seed, the one with the most lift to use, keeps the test's cost down (issue "
 near 5 min). Measured at the commit that cut seed 1: on seed 3 the oracle climbed 7.6 min and
 used no motor, every other strategy climbed at most 0.2 min and used at least 0.8 min of motor;
 seed 1 gave the same verdict (oracle 5.3 min, the others at most 1.0). Seed 2 tests nothing:
-in its 15 min nobody climbs, the oracle included.
+in its 15 min nobody climbs, the oracle included. (Until 2026-12-25 the fixture asked for
+``parse_seeds("3")``, which is three seeds, 1 to 3: 21 runs, about 150 CPU-s; ``"3-3"`` is
+seed 3 alone.)
 """
 
 from __future__ import annotations
@@ -35,7 +37,7 @@ QUICK = Path(__file__).resolve().parents[2] / "scenarios" / "quick.toml"
 def per_strategy(tmp_path_factory):
     out = tmp_path_factory.mktemp("oracle") / "c"
     spec = CampaignSpec(
-        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds("3"), 0.25, out
+        QUICK, parse_fleet("2"), parse_strategies("all,oracle"), parse_seeds("3-3"), 0.25, out
     )
     result = run_campaign(spec, executor="process", workers=2, progress=False)
     assert result.ok
