@@ -12,7 +12,6 @@ import math
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import control
 import numpy as np
 
 from skysurf.autopilot.autopilot import Autopilot, Setpoints
@@ -197,6 +196,8 @@ def measure_step(
         y0 = float(np.mean(pre_u))
         target = y0 + spec.step
     # control.step_info assumes the response starts at 0: shift by the pre-step value.
+    import control  # here, not at the top: it pulls in scipy.signal and matplotlib (~2 s)
+
     final = target - y0
     info = control.step_info(y - y0, t, SettlingTimeThreshold=0.02, final_output=final)
     tail = slice(int(0.8 * n), n)
