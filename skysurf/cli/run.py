@@ -32,10 +32,11 @@ def cmd(args: argparse.Namespace) -> int:
     from pathlib import Path
 
     from skysurf.config.loader import dump_scenario
+
+    scenario, path = load(args)  # first: a bad scenario is refused before JSBSim and pandas load
     from skysurf.sim.mission import Mission
     from skysurf.sim.run import free_run_dir, summary_table, write_run
 
-    scenario, path = load(args)
     if args.out:
         out = opt.claim_output(Path(args.out), args.force)
     else:
