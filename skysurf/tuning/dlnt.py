@@ -48,7 +48,7 @@ from skysurf.tuning.dominance import (
     constrained_pair_dataset,
     label_matrix,
 )
-from skysurf.tuning.problem import TuningProblem
+from skysurf.tuning.problem import TuningProblem, weighted_goal
 from skysurf.tuning.reference import OBJECTIVES, TRACKED
 
 
@@ -212,8 +212,7 @@ class DLnT:
             else:
                 r = np.sum(f[:, : len(TRACKED)], axis=1)
                 effort = f[:, len(TRACKED)]
-            if self.effort_weight:
-                r = r + self.effort_weight * effort
+            r = weighted_goal(r, effort, self.effort_weight)
         else:
             if self.config.dominance_on == "tracking_effort":
                 n = len(TRACKED)

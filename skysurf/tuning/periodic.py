@@ -13,7 +13,6 @@ caller: about budget x 0.2 s of wall time per horizon (plus 0.6 s per step check
 
 from __future__ import annotations
 
-import math
 from dataclasses import dataclass, field
 
 from skysurf.autopilot.autopilot import Autopilot
@@ -44,13 +43,13 @@ class PeriodicTuningConfig:
     def __post_init__(self) -> None:
         from skysurf.registry import UnknownNameError
         from skysurf.tuning.methods import TUNING_METHODS
+        from skysurf.tuning.problem import check_effort_weight
 
         if self.period_s <= 0:
             raise ValueError("period_s must be positive")
         if self.budget < 1:
             raise ValueError("budget must be at least 1")
-        if not (self.effort_weight >= 0.0 and math.isfinite(self.effort_weight)):
-            raise ValueError(f"effort_weight must be finite and >= 0, not {self.effort_weight}")
+        check_effort_weight(self.effort_weight)
         if self.channel not in CHANNELS:
             raise ValueError(f"unknown channel {self.channel!r}")
         try:

@@ -72,6 +72,18 @@ def airframe_gains(airframe: Airframe | str | None = None) -> dict[str, float]:
     return Autopilot(Glider(airframe, name="gains")).gains()
 
 
+def weighted_goal(aggregate, effort, weight: float):
+    """The scalar tuning goal: aggregate tracking error + `weight` x control effort (the
+    aggregate itself when the weight is 0). Scalars, arrays or Series alike."""
+    return aggregate + weight * effort if weight else aggregate
+
+
+def check_effort_weight(weight: float) -> None:
+    """A weight must be finite and >= 0 (ValueError otherwise)."""
+    if not (weight >= 0.0 and np.isfinite(weight)):
+        raise ValueError(f"effort_weight must be finite and >= 0, not {weight}")
+
+
 @dataclass
 class TuningProblem:
     """One channel's (or all) gains, flown on a reference, with a hard episode budget."""
@@ -89,8 +101,7 @@ class TuningProblem:
     effort_weight: float = 0.0
 
     def __post_init__(self) -> None:
-        if not (self.effort_weight >= 0.0 and np.isfinite(self.effort_weight)):
-            raise ValueError(f"effort_weight must be finite and >= 0, not {self.effort_weight}")
+        check_effort_weight(self.effort_weight)
         if not isinstance(self.airframe, Airframe):
             self.airframe = resolve_airframe(self.airframe)
         if self.start_gains is None:

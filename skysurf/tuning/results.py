@@ -17,7 +17,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from skysurf.tuning.problem import TuningProblem, step_check
+from skysurf.tuning.problem import TuningProblem, step_check, weighted_goal
 
 
 @dataclass
@@ -45,7 +45,7 @@ def select_best(
         shortlist = len(ok)
     w = getattr(problem, "effort_weight", 0.0)
     if w:
-        ok = ok.assign(_goal=ok["aggregate"] + w * ok["effort"])
+        ok = ok.assign(_goal=weighted_goal(ok["aggregate"], ok["effort"], w))
         ok = ok.sort_values(["_goal", "eval"], kind="stable")
     else:
         ok = ok.sort_values(["aggregate", "eval"], kind="stable")
@@ -111,19 +111,17 @@ class TuningResult:
     def fallback(self) -> bool:
         return self.best_eval < 0
 
-    def _goal(self, aggregate: float, effort: float) -> float:
-        return aggregate + self.effort_weight * effort if self.effort_weight else aggregate
-
     @property
     def train_goal(self) -> float:
         """What the selection minimised, for the best gains: aggregate tracking error plus
         `effort_weight` x effort on the training reference (the aggregate when the weight is 0)."""
-        return self._goal(self.train_aggregate, self.train_effort)
+        return weighted_goal(self.train_aggregate, self.train_effort, self.effort_weight)
 
     @property
     def start_train_goal(self) -> float:
         """The same goal for the start gains."""
-        return self._goal(self.start_train_aggregate, self.start_train_effort)
+        w = self.effort_weight
+        return weighted_goal(self.start_train_aggregate, self.start_train_effort, w)
 
     @property
     def improved(self) -> bool:
