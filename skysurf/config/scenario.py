@@ -561,8 +561,10 @@ class SoaringConfig(_Section):
     # T_r: gliders within it hear each other (relayed through connected ones)
     radio_range_m: Float = Field(4000.0, gt=0.0)
     # the manager declares a glider lost (and re-divides its area) once it has heard nothing
-    # from it for this long; a glider heard again afterwards rejoins at a level-1 division
-    manager_silence_s: Float = Field(30.0, gt=0.0)
+    # from it for this long (a glider that signs off is re-divided at once); a glider heard
+    # again afterwards rejoins at a level-1 division. Longer than the routine spells out of
+    # the leader's radio range of a healthy glider (docs/reliability.md)
+    manager_silence_s: Float = Field(600.0, gt=0.0)
     r_safe_m: Float = Field(30.0, ge=0.0)  # R_safe: the 3-D separation every glider keeps
     hwh: Bool = True  # HwH plans between waypoints (collision and no-fly avoidance)
     hwh_horizon_m: Float = Field(500.0, gt=0.0)  # H_L

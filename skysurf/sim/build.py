@@ -94,6 +94,7 @@ class GliderRun:
     sensor: StateSensor = field(default_factory=StateSensor)  # truth -> the brain's view
     radio: RadioCounts = field(default_factory=lambda: RadioCounts())  # with radio faults
     heard_ids: frozenset[int] = frozenset()  # the gliders whose broadcast it heard last tick
+    sign_offs_heard: frozenset[int] = frozenset()  # the gliders it heard sign off this tick
     control: ControlWatch | None = None  # the on-board roll-tracking check (skysurf.sim.health)
 
     @property

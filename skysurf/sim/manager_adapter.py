@@ -4,11 +4,14 @@ The manager's decisions are the pure functions of :mod:`skysurf.cooperation.mana
 adapter feeds them the gliders' statuses (from their sensed states, as broadcast) within the
 leader's radio component, applies the assignments to the pilots and logs them.
 
-A loss is learnt from silence, as a real manager would: a glider the leader has not heard
-(its broadcast delivered to the leader by the radio, relays and radio faults included) for
-``[soaring] manager_silence_s`` is declared lost and its area re-divided, whatever the reason
-(retired, out of range, a dead radio). A glider declared lost and heard again rejoins: the
-manager divides the area afresh at level 1 among the gliders it manages.
+A loss is learnt as a real manager would: from the glider, or from its silence. A glider
+whose own brain ends its flight (the battery reserve, lost roll control) signs off in its
+last broadcast; if the leader hears it, its area is re-divided at once. Otherwise a glider the
+leader has not heard (its broadcast delivered to the leader by the radio, relays and radio
+faults included) for ``[soaring] manager_silence_s`` is declared lost and its area
+re-divided, whatever the reason (retired, out of range, a dead radio). A glider declared lost
+and heard again rejoins: the manager divides the area afresh at level 1 among the gliders it
+manages.
 """
 
 from __future__ import annotations
@@ -30,10 +33,10 @@ class ManagerAdapter:
     """The global manager in the loop (levels 1-3, takeover, loss, leader election).
 
     It decides on what the gliders broadcast (their status), within the leader's radio
-    component: a glider the leader has not heard for ``manager_silence_s`` is lost (its area
-    re-divided; it keeps flying its last assignment), and rejoins at a level-1 division when
-    heard again. The decisions themselves are the pure functions of
-    skysurf.cooperation.manager.
+    component: a glider the leader heard sign off, or has not heard for
+    ``manager_silence_s``, is lost (its area re-divided; a silent one keeps flying its last
+    assignment, and rejoins at a level-1 division when heard again). The decisions themselves
+    are the pure functions of skysurf.cooperation.manager.
     """
 
     def __init__(self, mission: Mission):
@@ -117,17 +120,24 @@ class ManagerAdapter:
         elif tr.from_state in SOARING and tr.to_state not in SOARING and gid in self.soaring:
             self.ended.append(gid)
 
-    def _hear(self, t_s: float, leader: int | None) -> tuple[list[int], list[int]]:
-        """Who the leader heard this tick: returns the managed gliders silent for longer than
-        the timeout (lost) and the unmanaged ones heard again (back)."""
+    def _hear(self, t_s: float, leader: int | None) -> tuple[list[int], list[int], list[int]]:
+        """Who the leader heard this tick: returns the managed gliders that signed off, those
+        silent for longer than the timeout (lost) and the unmanaged ones heard again
+        (back)."""
         if leader is None:
-            return [], []
-        heard = {leader, *self.m.runs[leader - 1].heard_ids}
+            return [], [], []
+        run = self.m.runs[leader - 1]
+        heard = {leader, *run.heard_ids}
         for gid in heard:
             self.heard_s[gid] = t_s
-        lost = [g for g in self.assignments if t_s - self.heard_s[g] > self.silence_s]
+        signed = sorted(g for g in run.sign_offs_heard if g in self.assignments)
+        lost = [
+            g
+            for g in self.assignments
+            if g not in signed and t_s - self.heard_s[g] > self.silence_s
+        ]
         back = [g for g in sorted(heard) if g not in self.assignments]  # all of them fly
-        return lost, back
+        return signed, lost, back
 
     def tick(self, t_s: float) -> None:
         mgr = self.mgr
@@ -150,8 +160,8 @@ class ManagerAdapter:
                 t_s, leader, "leader", reason=(f"elected leader (previous: {self.leader})")
             )
             self.leader = leader
-        lost, back = self._hear(t_s, leader)
-        for gid in lost:
+        signed, lost, back = self._hear(t_s, leader)
+        for gid in [*signed, *lost]:
             statuses = [*(s for s in self._statuses() if s.id != gid), self._lost_status(gid)]
             old_areas = self.areas
             self.areas, new = mgr.on_glider_lost_with_areas(
@@ -159,13 +169,10 @@ class ManagerAdapter:
             )
             self.assignments.pop(gid, None)
             self.soaring.discard(gid)
-            silent = t_s - self.heard_s[gid]
-            self._apply(
-                new,
-                t_s,
-                f"glider {gid} lost (silent {silent:.0f} s): areas reassigned",
-                old_areas=old_areas,
+            why = (
+                "signed off" if gid in signed else f"lost (silent {t_s - self.heard_s[gid]:.0f} s)"
             )
+            self._apply(new, t_s, f"glider {gid} {why}: areas reassigned", old_areas=old_areas)
         if back:
             self.assignments.update({g: None for g in back})  # managed again from now on
             statuses = self._statuses()

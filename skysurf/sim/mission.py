@@ -279,6 +279,8 @@ class Mission:
         self.ground_monitor.observe(pts, t_s)
 
     def _decision_tick(self, t_s: float, dt_s: float) -> None:
+        for gr in self.runs:
+            gr.sign_offs_heard = frozenset()
         self._decide_all(t_s, dt_s)
         for gr in self.runs:
             if gr.tuner is not None and gr.status == "ok":
@@ -347,6 +349,7 @@ class Mission:
             if gr.control.update(t_s, bank_cmd, gr.sensed().roll_rad):
                 gr.status, gr.ended_at_s = "degraded_control", t_s
                 self.loop.retire_quietly(gr.index)
+                self._sign_off(gr, t_s)
                 self.recorder.event(
                     t_s,
                     gr.id,
@@ -399,6 +402,7 @@ class Mission:
         if pilot.state is SoarState.MISSION_ENDED:
             gr.status, gr.ended_at_s = "battery_reserve", t_s
             self.loop.retire_quietly(gr.index)
+            self._sign_off(gr, t_s)
             self.faults.flight_ended(gr)
 
     def _telemetry_row(self, gr: GliderRun, s, t_s: float, footprint_m: float) -> TelemetryRow:
@@ -497,6 +501,32 @@ class Mission:
         self.constraints.observe(states, labels, radii)
         self.constraints.lift_messages += self._deliver(live, states, labels, t_s)
 
+    def _sign_off(self, gr: GliderRun, t_s: float) -> None:
+        """A glider whose own brain ends its flight (the battery reserve, lost roll control)
+        says so in its last broadcast, before its faults end with its flight: the live gliders
+        of its radio component hear it (relays and radio faults included), so that the
+        manager need not wait for its silence. Nobody passes a sign-off on later."""
+        live = [o for o in self.runs if o.status == "ok" and o is not gr]
+        pos = [(s.x_m, s.y_m, s.alt_m) for s in (o.glider.state() for o in [*live, gr])]
+        labels = radio.components(pos, self.scenario.soaring.radio_range_m)
+        for other, label in zip(live, labels, strict=False):
+            if label == labels[-1] and (not self.faults.links or self._through(gr, other)):
+                other.sign_offs_heard |= {gr.id}
+
+    def _through(self, sender: GliderRun, receiver: GliderRun) -> bool:
+        """With radio faults: is one message from ``sender`` to ``receiver`` delivered? It is
+        lost when the link of either end drops it (both ends asked, sender first); both ends
+        count it."""
+        links = self.faults.links
+        lost = [link.drops() for link in links.get(sender.id, ())]
+        lost += [link.drops() for link in links.get(receiver.id, ())]
+        sender.radio.sent += 1
+        if any(lost):
+            return False
+        sender.radio.delivered += 1
+        receiver.radio.heard += 1
+        return True
+
     def _deliver(self, live: list[GliderRun], states, labels, t_s: float) -> int:
         """Each glider's broadcast (its sensed state) and outboxes to the gliders of its radio
         component (relays included); returns the number of lift messages delivered."""
@@ -524,21 +554,10 @@ class Mission:
 
     def _deliver_faulty(self, live: list[GliderRun], reports, labels, t_s: float) -> int:
         """:meth:`_deliver` with radio faults: each message (a report, a lift feature, a
-        batch of mission items) from one glider to one peer is lost when the link of either
-        end drops it (both ends asked, sender first, in the gliders' order); every glider
-        counts what it sent, what of it was delivered and what it heard."""
-        links = self.faults.links
-
-        def through(sender: GliderRun, receiver: GliderRun) -> bool:
-            lost = [link.drops() for link in links.get(sender.id, ())]
-            lost += [link.drops() for link in links.get(receiver.id, ())]
-            sender.radio.sent += 1
-            if any(lost):
-                return False
-            sender.radio.delivered += 1
-            receiver.radio.heard += 1
-            return True
-
+        batch of mission items) from one glider to one peer goes :meth:`_through` the links
+        of both ends, in the gliders' order; every glider counts what it sent, what of it was
+        delivered and what it heard."""
+        through = self._through
         shares = self.strategy.shares
         lift_messages = 0
         for i, gr in enumerate(live):

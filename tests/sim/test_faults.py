@@ -34,8 +34,10 @@ T_ON, T_OFF = 60.0, 240.0  # the window of the windowed faults
 
 
 def _scenario(faults, seed=2, minutes=5.0, strategy="proposed-rho1"):
+    """quick.toml with ``faults``, and a manager timeout short enough for a 5-min mission."""
     data = load_scenario(QUICK).model_dump()
     data.update(seed=seed, duration_h=minutes / 60.0, strategy=strategy, faults=faults)
+    data["soaring"]["manager_silence_s"] = 30.0
     return parse_scenario(data)
 
 
