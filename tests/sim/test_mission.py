@@ -409,7 +409,11 @@ def test_proposed_rho0_shares_the_roi_with_distinct_patterns():
 
 
 def test_losing_the_leader_reassigns_its_area_and_elects_a_new_one(monkeypatch):
-    m = Mission(_proposed("proposed-rho1", hours=0.05, seed=2))
+    from skysurf.config.loader import parse_scenario
+
+    data = _proposed("proposed-rho1", hours=0.05, seed=2).model_dump()
+    data["soaring"]["manager_silence_s"] = 30.0  # short enough for a 3-min mission
+    m = Mission(parse_scenario(data))
     victim = m.runs[0].glider  # glider 1: the lowest id, so the first leader
     set_wind = victim.set_wind_enu
 
@@ -436,6 +440,7 @@ def test_a_scenario_fault_loses_the_leader_and_the_mission_goes_on():
     base = _proposed("proposed-rho1", hours=0.05, seed=3)
     data = base.model_dump()
     data["faults"] = [{"glider": 1, "at_s": 90.0, "reason": "radio failure"}]
+    data["soaring"]["manager_silence_s"] = 30.0  # short enough for a 3-min mission
     from skysurf.config.loader import parse_scenario
 
     m = Mission(parse_scenario(data))
