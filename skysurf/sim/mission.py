@@ -505,7 +505,11 @@ class Mission:
         """A glider whose own brain ends its flight (the battery reserve, lost roll control)
         says so in its last broadcast, before its faults end with its flight: the live gliders
         of its radio component hear it (relays and radio faults included), so that the
-        manager need not wait for its silence. Nobody passes a sign-off on later."""
+        manager need not wait for its silence. Nobody passes a sign-off on later, and only a
+        manager listens for one (a strategy without one sends nothing, so that its radio
+        faults draw as before)."""
+        if self.manager is None:
+            return
         live = [o for o in self.runs if o.status == "ok" and o is not gr]
         pos = [(s.x_m, s.y_m, s.alt_m) for s in (o.glider.state() for o in [*live, gr])]
         labels = radio.components(pos, self.scenario.soaring.radio_range_m)
