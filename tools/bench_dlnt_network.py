@@ -181,6 +181,53 @@ def report(records: list[dict]) -> str:
     return "\n".join(rows)
 
 
+FRONT_STYLES = (("dlnt", "o-"), ("nsga3", "s-"), ("remo", "^-"), ("dlnt-no-network", "x:"))
+HV_REFERENCE = (1.7, 1.7)  # (aggregate, effort): beyond every feasible evaluation flown
+
+
+def _feasible(r: dict):
+    """(aggregate, effort) of one run's feasible training-reference evaluations."""
+    import numpy as np
+
+    cols = (r["evals"][c] for c in ("aggregate", "effort", "violation"))
+    pts = [(a, e) for a, e, viol in zip(*cols, strict=True) if viol == 0.0]
+    return np.array(pts).reshape(-1, 2)
+
+
+def front_table(records: list[dict]) -> str:
+    """Per method: feasible evaluations per seed, the hypervolume of each seed's front
+    (pymoo, reference point ``HV_REFERENCE``; 0 with no feasible point) and the least tracking
+    error found at an effort cap, all seeds pooled."""
+    import numpy as np
+    from pymoo.indicators.hv import HV
+
+    from skysurf.tuning.dominance import non_dominated
+
+    hv = HV(ref_point=np.array(HV_REFERENCE))
+    caps = (0.7, 0.9, 1.1)
+    rows = [
+        "| method | feasible evaluations per seed | hypervolume per seed | mean | "
+        + " | ".join(f"least error, effort <= {c}" for c in caps)
+        + " |",
+        "|---|---|---|---:|" + "---:|" * len(caps),
+    ]
+    for v, _ in FRONT_STYLES:
+        rs = sorted((r for r in records if r["variant"] == v), key=lambda r: r["seed"])
+        if not rs:
+            continue
+        pts = [_feasible(r) for r in rs]
+        vols = [float(hv(p[non_dominated(p)])) if len(p) else 0.0 for p in pts]
+        pooled = np.vstack(pts)
+        best = [pooled[pooled[:, 1] <= c, 0] for c in caps]
+        rows.append(
+            f"| {v} | {', '.join(str(len(p)) for p in pts)} | "
+            f"{', '.join(f'{x:.3f}' for x in vols)} | {np.mean(vols):.3f} | "
+            + " | ".join(f"{b.min():.3f}" if len(b) else "-" for b in best)
+            + " |"
+        )
+    return "\n".join(rows)
+
+
 def front(records: list[dict], path: Path) -> None:
     """Feasible training-reference evaluations of each method, all seeds pooled: their
     non-dominated set in (aggregate tracking error, effort), one figure."""
@@ -193,20 +240,11 @@ def front(records: list[dict], path: Path) -> None:
     from skysurf.tuning.dominance import non_dominated
 
     fig, ax = plt.subplots(figsize=(6.4, 4.4))
-    for v, style in (("dlnt", "o-"), ("nsga3", "s-"), ("remo", "^-"), ("dlnt-no-network", "x:")):
+    for v, style in FRONT_STYLES:
         rs = [r for r in records if r["variant"] == v]
         if not rs:
             continue
-        pts = np.array(
-            [
-                (a, e)
-                for r in rs
-                for a, e, viol in zip(
-                    *(r["evals"][c] for c in ("aggregate", "effort", "violation")), strict=True
-                )
-                if viol == 0.0
-            ]
-        )
+        pts = np.vstack([_feasible(r) for r in rs])
         if len(pts) == 0:
             continue
         f = pts[non_dominated(pts)]
@@ -268,6 +306,8 @@ def main(argv=None) -> int:
     print(report(records))
     if args.front:
         front(records, Path(args.front))
+        print("\nThe tracking-effort fronts (training reference):\n")
+        print(front_table(records))
     return 0
 
 
