@@ -153,15 +153,18 @@ class SeparationGuard:
             hop = self.planner.next_hop(own, (dx, dy, s.alt_m), give_way_to)
             if hop.reason not in ("free", "arrived"):
                 self.hop = hop
-        self._check(s, own, near, (dx, dy))
+        yields_to = {r.glider_id for r in traffic if r.circling or r.glider_id < self.id}
+        self._check(s, own, near, (dx, dy), yields_to)
         self.motor_paused = self.evasion is not None and motor_pause(
             (s.x_m, s.y_m, s.alt_m), near, lower, self.avoid_cfg.separation_m + 10.0
         )
 
-    def _check(self, s: SensedState, own: Track, others, dest_xy) -> None:
+    def _check(self, s: SensedState, own: Track, others, dest_xy, yields_to) -> None:
         """The short-horizon check of the heading about to be flown (guidance.avoidance),
-        against every glider near (both sides act, each preferring a turn to the right);
-        an evasion replaces HwH's hop while the planned heading would break R_safe."""
+        against every glider near: over the whole horizon against those it gives way to
+        (``yields_to``: a circling glider, a glider of lower id), over the last moments only
+        against the others, which give way to it (each preferring a turn to the right); an
+        evasion replaces HwH's hop while the planned heading would break R_safe."""
         acfg = self.avoid_cfg
         reach = 2.0 * max(acfg.speeds_mps) * acfg.horizon_s + acfg.separation_m
         near = [o for o in others if math.hypot(o.x_m - s.x_m, o.y_m - s.y_m) < reach]
@@ -176,13 +179,14 @@ class SeparationGuard:
         z = self.zones
         res = resolve(
             own,
-            near,
+            [o for o in near if o.glider_id in yields_to],
             heading,
             v,
             acfg,
             self.evasion,
             keep_out=z.keep_out if z is not None else None,
             no_go=z.no_go if z is not None else None,
+            give_way=[o for o in near if o.glider_id not in yields_to],
         )
         if res.heading_rad == heading and res.airspeed_mps == v:
             self.evasion = None

@@ -39,6 +39,7 @@ class AvoidanceConfig:
     keep_bonus_rad: float = 0.3  # the previous evasion wins ties up to this much deviation
     lag_s: float = 2.0  # the autopilot keeps the current turn this long before a new heading
     release_m: float = 15.0  # an evasion ends when the preferred heading clears by this more
+    stand_on_s: float = 10.0  # a glider with right of way acts only on a conflict this close
     keep_escape_m: float = 5.0  # an escape is kept while within this of the best one's score
 
     @property
@@ -57,8 +58,11 @@ def _times(cfg: AvoidanceConfig) -> NDArray[np.float64]:
     return np.arange(0.0, cfg.horizon_s + 1e-9, cfg.step_s)
 
 
-def predictions(others: Sequence[Track], times: NDArray[np.float64]) -> NDArray[np.float64]:
-    """(k, n, 3) predicted positions: each other glider on its turn and, if turning, straight."""
+def predictions(
+    others: Sequence[Track], times: NDArray[np.float64], until_s: float = math.inf
+) -> NDArray[np.float64]:
+    """(k, n, 3) predicted positions: each other glider on its turn and, if turning, straight;
+    beyond ``until_s`` at infinity (not counted)."""
     out = []
     for o in others:
         rates = (o.turn_rate_rad_s, 0.0) if abs(o.turn_rate_rad_s) > 0.02 else (0.0,)
@@ -66,7 +70,9 @@ def predictions(others: Sequence[Track], times: NDArray[np.float64]) -> NDArray[
             out.append(
                 _arc(o.x_m, o.y_m, o.heading_rad, o.airspeed_mps, w, times, o.z_m, o.climb_mps)
             )
-    return np.array(out).reshape(len(out), len(times), 3)
+    p = np.array(out).reshape(len(out), len(times), 3)
+    p[:, times > until_s, :] = np.inf
+    return p
 
 
 def _arc(x, y, psi, v, w, t, z, climb) -> NDArray[np.float64]:
@@ -152,13 +158,23 @@ def resolve(
     previous: Resolution | None = None,
     keep_out=None,
     no_go=None,
+    give_way: Sequence[Track] = (),
 ) -> Resolution:
     """The heading and airspeed to fly now: the preferred ones if they keep the separation over
     the horizon (with ``release_m`` to spare while an evasion is under way); else the previous
     evasion while it still does; else the safe candidate closest to the preferred heading;
     else (already too close, or boxed in) the escape that opens the gap soonest
-    (:func:`_escape_score`), the previous one kept within ``keep_escape_m`` of the best."""
-    preds = predictions(others, _times(cfg))
+    (:func:`_escape_score`), the previous one kept within ``keep_escape_m`` of the best.
+
+    ``others`` have right of way over this glider: it keeps clear of them over the whole
+    horizon. ``give_way`` are the gliders that give way to it: as the stand-on glider of the
+    rules of the air it holds its course for them, which makes it predictable to them, and
+    acts only on a conflict within ``stand_on_s`` (the last moment); were both to act on the
+    whole horizon, each would re-decide against the other's last move every second."""
+    t = _times(cfg)
+    preds = np.concatenate(
+        [predictions(others, t), predictions(give_way, t, until_s=cfg.stand_on_s)]
+    )
     pref = own_tracks(own, np.array([preferred_heading_rad]), np.array([preferred_speed_mps]), cfg)
     d_pref = float(min_distances(pref, preds)[0])
     # hysteresis: an evasion under way is given up only when the preferred heading clears the

@@ -58,6 +58,22 @@ def test_a_head_on_encounter_is_resolved_to_the_right_with_r_safe():
     assert 0.0 < r.heading_rad < math.pi  # a turn to the right (east)
 
 
+def test_the_stand_on_glider_holds_its_course_until_the_last_moment():
+    """Head-on, 300 m apart (closing at 16.6 m/s, 18 s to the meeting): the glider that gives
+    way turns; the one with right of way holds its heading for it beyond ``stand_on_s`` and
+    acts once the conflict is within it."""
+    own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
+    other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
+    yielding = resolve(own, [other], 0.0, 8.3, CFG)  # ``other`` has right of way
+    assert yielding.heading_rad != 0.0
+    standing = resolve(own, [], 0.0, 8.3, CFG, give_way=[other])
+    assert standing.heading_rad == 0.0 and standing.airspeed_mps == 8.3
+    close = other._replace(y_m=120.0)  # 7 s to the meeting
+    last = resolve(own, [], 0.0, 8.3, CFG, give_way=[close])
+    assert last.heading_rad != 0.0  # the last moment: it acts too
+    assert predictions([other], np.arange(0.0, 31.0), until_s=10.0)[0, 11:].max() == np.inf
+
+
 def test_an_escape_into_a_keep_out_is_refused():
     own = Track(0.0, 0.0, 500.0, 0.0, 8.3, -0.6)
     other = Track(0.0, 300.0, 500.0, math.pi, 8.3, -0.6)
