@@ -479,7 +479,10 @@ class Pilot:
         xyz = (s.x_m, s.y_m, s.alt_m)
         rules = self.cfg.stacking
         circling = self.state in CIRCLING
-        is_crowded = bool(self.traffic) and not circling
+        # a first turn out of a searching orbit starts a circle at the lift: the same rules
+        is_crowded = bool(self.traffic) and (
+            not circling or self.state is SoarState.SEARCHING_ORBIT
+        )
         is_crowded = is_crowded and crowded(self.id, xyz, self.traffic, rules) is not None
         yields = circling and bool(self.traffic)
         yields = yields and (

@@ -4,11 +4,16 @@ from __future__ import annotations
 
 import math
 
+import numpy as np
 import pytest
+from shapely.geometry import box
 
+from skysurf.agent.pilot import Pilot, PilotConfig
 from skysurf.agent.rules import Situation, Thresholds, next_state
 from skysurf.agent.states import SoarState
 from skysurf.agent.traffic import StackingRules, crowded, must_yield
+from skysurf.guidance.polar_model import PolarModel
+from skysurf.interfaces.state import SensedState
 from skysurf.interfaces.traffic import Track
 
 RULES = StackingRules(r_safe_m=30.0)
@@ -124,3 +129,24 @@ def test_of_two_powered_gliders_in_the_band_exactly_one_pauses(dz_m):
     p4 = motor_pause(g4[:3], [g3], [g3], 50.0)
     assert p3 != p4
     assert p3 == (dz_m > 2.0)  # the lower id pauses only under the other, not level with it
+
+
+@pytest.mark.parametrize(
+    ("state", "crowded_expected"),
+    [
+        (SoarState.FOLLOW_COVERAGE, True),
+        (SoarState.SEARCHING_ORBIT, True),  # a first turn out of it starts a circle too
+        (SoarState.EXPLOIT, False),  # already circling here: the yield rule's business
+    ],
+)
+def test_a_glider_passing_by_keeps_a_circle_from_starting_from_any_state(state, crowded_expected):
+    """A searching orbit broadcasts "circling" but a first turn out of it starts a circle at
+    the lift met: it is refused next to a glider passing by in the band, as it is from
+    navigation (paper.toml's flock, 6 gliders, seed 1: a first turn out of a searching orbit
+    84 m from a passing glider came within 15.7 m of it)."""
+    polar = PolarModel((7.0, 8.0, 10.0, 12.0), (0.48, 0.50, 0.68, 1.05), 6.8)
+    p = Pilot(1, PilotConfig(), polar, box(0, 0, 2000, 2000), np.random.default_rng(0))
+    p.state = state
+    p.receive_traffic([_report(2, 1070.0, 1050.0, 510.0, circling=False)])  # 86 m, 10 m up
+    s = SensedState(10.0, 1000.0, 1000.0, 500.0, 9.0, 0.0, 9.0, -0.5, *([0.0] * 11), 0.0, 0.9)
+    assert p._situation(s).crowded is crowded_expected
