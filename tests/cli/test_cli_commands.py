@@ -39,8 +39,8 @@ def test_run_report_replay(tmp_path):
     assert r.returncode == 0 and "report.md" in r.stdout
 
 
-def test_replay_of_a_folder_that_is_not_a_run(tmp_path):
-    r = cli("replay", str(tmp_path))
+def test_replay_of_a_folder_that_is_not_a_run(tmp_path, inproc):
+    r = inproc("replay", str(tmp_path))
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert str(tmp_path) in r.stderr and "summary.json" in r.stderr
 
@@ -70,7 +70,7 @@ def test_campaign_and_resume(tmp_path):
     assert "2 already finished" in r.stdout
 
 
-def test_campaign_bad_fleet_is_one_line(tmp_path):
-    r = cli("campaign", ONE_START, "--gliders", "1-2", "--out", str(tmp_path / "c"), "--quiet")
+def test_campaign_bad_fleet_is_one_line(tmp_path, inproc):
+    r = inproc("campaign", ONE_START, "--gliders", "1-2", "--out", str(tmp_path / "c"), "--quiet")
     assert r.returncode == 2 and "Traceback" not in r.stderr
     assert len(r.stderr.strip().splitlines()) == 1

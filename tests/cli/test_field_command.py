@@ -36,8 +36,8 @@ def test_field_draws_the_map_and_a_section_for_allen(tmp_path):
     assert (tmp_path / "f" / "field-section.png").stat().st_size > 10_000
 
 
-def test_field_of_an_altitude_free_model_has_no_section(tmp_path):
-    r = _skysurf(
+def test_field_of_an_altitude_free_model_has_no_section(tmp_path, inproc):
+    r = inproc(
         "field", str(SCEN / "sources.toml"), "--thermal-model", "gaussian", "--json", cwd=tmp_path
     )
     assert r.returncode == 0, r.stderr
@@ -48,8 +48,8 @@ def test_field_of_an_altitude_free_model_has_no_section(tmp_path):
     ("args", "key"),
     [(("--at", "-1"), "--at"), (("--thermal-model", "nope"), "--thermal-model")],
 )
-def test_field_bad_input_is_one_line_exit_2(tmp_path, args, key):
-    r = _skysurf("field", str(SCEN / "allen.toml"), *args, cwd=tmp_path)
+def test_field_bad_input_is_one_line_exit_2(tmp_path, args, key, inproc):
+    r = inproc("field", str(SCEN / "allen.toml"), *args, cwd=tmp_path)
     assert r.returncode == 2
     lines = r.stderr.strip().splitlines()
     assert len(lines) == 1 and key in lines[0], r.stderr

@@ -64,12 +64,22 @@ def one_line_error(r: subprocess.CompletedProcess, path: Path, key: str) -> None
         ),
     ],
 )
-def test_bad_scenario(tmp_path, command, name, text, key):
+def test_bad_scenario(tmp_path, command, name, text, key, inproc):
+    """Through the entry point in this process (a traceback would fail the test); one case
+    per command through a real process below."""
     path = write(tmp_path, name, text)
     extra = ["--quiet", "--out", str(tmp_path / "out")] if command == "run" else []
-    r = cli(command, str(path), *extra)
+    r = inproc(command, str(path), *extra)
     one_line_error(r, path, key)
     assert not (tmp_path / "out").exists()  # nothing half-written
+
+
+@pytest.mark.parametrize("command", ["validate", "run"])
+def test_bad_scenario_in_a_real_process(tmp_path, command):
+    path = write(tmp_path, "unknown_key", QUICK + "\nbogus_key = 3\n")
+    extra = ["--quiet", "--out", str(tmp_path / "out")] if command == "run" else []
+    one_line_error(cli(command, str(path), *extra), path, "bogus_key")
+    assert not (tmp_path / "out").exists()
 
 
 def test_missing_scenario_file(tmp_path):

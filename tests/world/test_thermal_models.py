@@ -4,8 +4,6 @@ model, and the scenario key takes its choices from the registry (bad names: exit
 from __future__ import annotations
 
 import math
-import subprocess
-import sys
 
 import numpy as np
 import pytest
@@ -91,17 +89,11 @@ def test_unknown_model_in_a_scenario_names_the_key_and_the_models():
     assert "thermals.model" in text and "'lenschow'" in text and "gedeon, gaussian, allen" in text
 
 
-def test_unknown_model_through_the_cli_is_one_line_exit_2(tmp_path):
+def test_unknown_model_through_the_cli_is_one_line_exit_2(tmp_path, inproc):
     scenario = tmp_path / "bad.toml"
     scenario.write_text('name = "bad"\n[thermals]\nmodel = "nope"\n')
     for command in ("validate", "run"):
-        r = subprocess.run(
-            [sys.executable, "-m", "skysurf", command, str(scenario)],
-            capture_output=True,
-            text=True,
-            timeout=120,
-            cwd=tmp_path,
-        )
+        r = inproc(command, str(scenario), cwd=tmp_path)
         assert r.returncode == 2, r.stderr
         lines = r.stderr.strip().splitlines()
         assert len(lines) == 1 and "Traceback" not in r.stderr, r.stderr
