@@ -532,7 +532,10 @@ def test_unmanaged_gliders_do_not_fly_the_same_lanes_in_step():
     own = mean_pair_distance_m("independent")
     same = mean_pair_distance_m("edge_sweep")
     assert own > 0.85 * random_points_m, own
-    assert same < 0.8 * own, (same, own)
+    # measured 0.68 before ba46f4e and 0.80 after: a glider that gives way now keeps clear of
+    # the one ahead of it over the whole avoidance horizon, which spreads a bunch flying the
+    # same lanes; still bunched, well below independent patterns
+    assert same < 0.85 * own, (same, own)
 
 
 def test_a_powered_climb_flies_on_along_the_route_instead_of_orbiting_a_waypoint():
