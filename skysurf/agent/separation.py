@@ -123,6 +123,7 @@ class SeparationGuard:
         horizon_s = cfg.look_ahead_s(max(s.tas_mps, cfg.v_min_mps))
         near: list[Track] = []  # every glider within reach (the separation check)
         give_way_to: list[Track] = []  # HwH plans around these (right of way)
+        yields_to: set[int] = set()  # their ids (the separation check keeps clear of them)
         lower: list[Track] = []  # gliders of lower id (a powered climb pauses for them)
         for r in traffic:
             reach = (cfg.v_max_mps + r.airspeed_mps) * horizon_s + cfg.separation_m
@@ -136,6 +137,7 @@ class SeparationGuard:
             # plans around them (prioritised, so that two gliders never mirror each other)
             if r.circling or r.glider_id < self.id:
                 give_way_to.append(occ)
+                yields_to.add(r.glider_id)
                 if abs(occ.turn_rate_rad_s) > 0.05 and not r.circling:
                     give_way_to.append(occ._replace(turn_rate_rad_s=0.0))  # it may stop turning
         zones_near = self.zones is not None and bool(
@@ -153,7 +155,6 @@ class SeparationGuard:
             hop = self.planner.next_hop(own, (dx, dy, s.alt_m), give_way_to)
             if hop.reason not in ("free", "arrived"):
                 self.hop = hop
-        yields_to = {r.glider_id for r in traffic if r.circling or r.glider_id < self.id}
         self._check(s, own, near, (dx, dy), yields_to)
         self.motor_paused = self.evasion is not None and motor_pause(
             (s.x_m, s.y_m, s.alt_m), near, lower, self.avoid_cfg.separation_m + 10.0

@@ -71,7 +71,8 @@ def predictions(
                 _arc(o.x_m, o.y_m, o.heading_rad, o.airspeed_mps, w, times, o.z_m, o.climb_mps)
             )
     p = np.array(out).reshape(len(out), len(times), 3)
-    p[:, times > until_s, :] = np.inf
+    if until_s < times[-1]:
+        p[:, times > until_s, :] = np.inf
     return p
 
 
