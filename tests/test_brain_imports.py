@@ -1,14 +1,13 @@
 """A glider's brain never reads the world's truth: no brain module imports skysurf.world.
 
-Checked two ways: statically (every import statement in the brain packages) and
-dynamically (importing each brain package in a fresh interpreter loads no skysurf.world).
+Checked statically here: every import statement in the brain packages, those only for type
+checking included. The dynamic check (importing the brain loads no skysurf.world, nor the FDM
+or the simulation) is test_layers.py's, over a wider brain and a longer list.
 """
 
 from __future__ import annotations
 
 import ast
-import subprocess
-import sys
 from pathlib import Path
 
 import pytest
@@ -36,17 +35,3 @@ def test_no_static_world_import(package):
             if name == "skysurf.world" or name.startswith("skysurf.world."):
                 bad.append(f"{path.relative_to(ROOT)}: {name}")
     assert bad == []
-
-
-@pytest.mark.parametrize("package", BRAIN)
-def test_importing_a_brain_package_loads_no_world(package):
-    code = (
-        f"import importlib, sys, pkgutil\n"
-        f"pkg = importlib.import_module('skysurf.{package}')\n"
-        f"for m in pkgutil.walk_packages(pkg.__path__, 'skysurf.{package}.'):\n"
-        f"    importlib.import_module(m.name)\n"
-        f"print(sorted(n for n in sys.modules if n.startswith('skysurf.world')))\n"
-    )
-    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
-    assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"

@@ -19,6 +19,7 @@ imports the world stays in test_brain_imports.py.
 from __future__ import annotations
 
 import ast
+import functools
 import subprocess
 import sys
 from pathlib import Path
@@ -52,12 +53,19 @@ def _is_type_checking(node: ast.If) -> bool:
     )
 
 
-def _imports(path: Path, *, runtime_only: bool = False) -> list[tuple[str, int]]:
+@functools.cache
+def _tree(path: Path) -> ast.Module:
+    """The file's syntax tree, parsed once per test process (several checks walk every file)."""
+    return ast.parse(path.read_text(encoding="utf-8"))
+
+
+@functools.cache
+def _imports(path: Path, *, runtime_only: bool = False) -> tuple[tuple[str, int], ...]:
     """(imported module, line) of every import in the file, lazy ones included; relative
     imports resolved; ``from pkg import name`` gives ``pkg.name`` when that is a module."""
     module = _module_name(path)
     package = module if path.name == "__init__.py" else module.rpartition(".")[0]
-    tree = ast.parse(path.read_text(encoding="utf-8"))
+    tree = _tree(path)
     skip: set[int] = set()
     if runtime_only:
         for node in ast.walk(tree):
@@ -80,7 +88,7 @@ def _imports(path: Path, *, runtime_only: bool = False) -> list[tuple[str, int]]
                 is_module = (ROOT.parent / sub.replace(".", "/")).with_suffix(".py").exists()
                 is_package = (ROOT.parent / sub.replace(".", "/")).is_dir()
                 out.append((sub if is_module or is_package else name, node.lineno))
-    return out
+    return tuple(out)
 
 
 def _files() -> list[Path]:
@@ -236,20 +244,26 @@ def test_brain_imports_stay_on_board(package):
     assert bad == []
 
 
-@pytest.mark.parametrize("package", BRAIN)
-def test_importing_a_brain_package_loads_no_fdm_sim_or_world(package):
+def test_importing_the_brain_packages_loads_no_fdm_sim_or_world():
+    """Every brain package with all its modules, imported in one fresh interpreter, one package
+    after the other: what any of them loads on its own is a subset of what they load together,
+    so an empty result holds for each; a hit is charged to the package whose import loaded it."""
     code = (
         "import importlib, pkgutil, sys\n"
-        f"pkg = importlib.import_module('skysurf.{package}')\n"
-        f"for m in pkgutil.walk_packages(pkg.__path__, 'skysurf.{package}.'):\n"
-        "    importlib.import_module(m.name)\n"
         f"bad = {NOT_IN_BRAIN!r}\n"
         "hit = lambda n: any(n == b or n.startswith(b + '.') for b in bad)\n"
-        "print(sorted(n for n in sys.modules if hit(n)))\n"
+        "out = {}\n"
+        f"for package in {BRAIN!r}:\n"
+        "    pkg = importlib.import_module('skysurf.' + package)\n"
+        "    for m in pkgutil.walk_packages(pkg.__path__, 'skysurf.' + package + '.'):\n"
+        "        importlib.import_module(m.name)\n"
+        "    seen = set().union(*out.values())\n"
+        "    out[package] = sorted(n for n in sys.modules if hit(n) and n not in seen)\n"
+        "print({k: v for k, v in out.items() if v})\n"
     )
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert out.returncode == 0, out.stderr
-    assert out.stdout.strip() == "[]"
+    assert out.stdout.strip() == "{}"
 
 
 # g and the conversion factors, as literals (degree/radian factors as Python computes them)
@@ -270,7 +284,7 @@ def test_unit_constants_live_only_in_units():
     for p in _files():
         if p == ROOT / "units.py":
             continue
-        for node in ast.walk(ast.parse(p.read_text(encoding="utf-8"))):
+        for node in ast.walk(_tree(p)):
             if isinstance(node, ast.Constant) and type(node.value) is float:
                 name = _UNIT_LITERALS.get(node.value)
                 if name:
