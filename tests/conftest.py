@@ -282,24 +282,41 @@ def airframe_copy(tmp_path):
     return make
 
 
-@pytest.fixture
-def inproc(capsys, monkeypatch):
-    """`skysurf ARGS` through `skysurf.cli.main` in this process (native stdout left alone),
-    answered like a finished subprocess."""
+def cli_in_process(*args: str) -> subprocess.CompletedProcess:
+    """`skysurf ARGS` through `skysurf.cli.main` in this process, answered like a finished
+    subprocess. Native stdout is left alone (no fd is diverted, whatever an earlier test did)
+    and no signal handler is installed; an exception other than the exit codes escapes, so a
+    traceback fails the test where a real process would print it. One real process per command
+    is kept elsewhere (tests/cli) for what only a process shows."""
+    import contextlib
+    import io
+    from unittest import mock
+
     import skysurf.cli
+    import skysurf.fdm.quiet
 
-    monkeypatch.setattr(skysurf.cli, "divert_native_stdout", lambda: None)
-    monkeypatch.setattr(skysurf.cli.signal, "signal", lambda *a: None)
-
-    def run(*args: str, cwd=None) -> subprocess.CompletedProcess:
-        if cwd is not None:
-            monkeypatch.chdir(cwd)
-        capsys.readouterr()
+    out, err = io.StringIO(), io.StringIO()
+    with (
+        mock.patch.object(skysurf.cli, "divert_native_stdout", lambda: None),
+        mock.patch.object(skysurf.cli.signal, "signal", lambda *a: None),
+        mock.patch.object(skysurf.fdm.quiet, "_console", None),
+        contextlib.redirect_stdout(out),
+        contextlib.redirect_stderr(err),
+    ):
         try:
             code = skysurf.cli.main(list(args))
         except SystemExit as exc:  # argparse
             code = exc.code
-        out = capsys.readouterr()
-        return subprocess.CompletedProcess(args, code, out.out, out.err)
+    return subprocess.CompletedProcess(list(args), code, out.getvalue(), err.getvalue())
+
+
+@pytest.fixture
+def inproc(monkeypatch):
+    """cli_in_process, optionally in another working directory (restored after the test)."""
+
+    def run(*args: str, cwd=None) -> subprocess.CompletedProcess:
+        if cwd is not None:
+            monkeypatch.chdir(cwd)
+        return cli_in_process(*args)
 
     return run

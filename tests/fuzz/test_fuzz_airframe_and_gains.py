@@ -2,16 +2,17 @@
 airframe.toml, and a gains file as `skysurf tune` writes it, damaged the same ways as the
 scenarios. Each is read into valid metadata or gains, or refused with one line naming the file
 (and the key, for a damaged key). Both are read before JSBSim starts, so `skysurf validate`
-checks them: in a subprocess it exits 0, or 2 with one line and no traceback.
+checks them: through its entry point it exits 0, or 2 with one line, and raises nothing.
 
-Budget: 150 examples per file in-process, 5 each through the CLI; fixed seeds (derandomize).
+Budget: 150 examples per file through the reader, 20 each through the CLI's entry point in
+this process (a process per example cost ~0.6 s of start-up; a real process for a bad
+scenario is tests/cli/test_scenario_errors.py's); fixed seeds (derandomize).
 """
 
 from __future__ import annotations
 
 import shutil
 import subprocess
-import sys
 
 from hypothesis import given
 from hypothesis import strategies as st
@@ -20,6 +21,7 @@ from skysurf.config.loader import bundled_scenarios_dir
 from skysurf.errors import InputError
 from skysurf.fdm.airframe import bundled_aircraft_dir, load_metadata
 from skysurf.tuning.gains_io import gains_toml, load_gains
+from tests.conftest import cli_in_process
 from tests.fuzz.conftest import TALLY
 from tests.fuzz.mutations import damage, fuzz_settings, mutated_doc, toml_dump, within
 from tests.fuzz.test_fuzz_scenarios import assert_clean
@@ -49,13 +51,8 @@ def _airframe_copy(tmp, draw) -> tuple[str, object]:
 
 
 def _cli_validate(args: list[str]) -> subprocess.CompletedProcess:
-    r = subprocess.run(
-        [sys.executable, "-m", "skysurf", "validate", *args],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert "Traceback" not in r.stderr, r.stderr
+    with within(30):
+        r = cli_in_process("validate", *args)
     assert r.returncode in (0, 2), r.stderr
     return r
 
@@ -88,7 +85,7 @@ def test_a_damaged_airframe_toml_reads_or_gives_one_clean_line(data, tmp_path_fa
         TALLY.add("airframe", kind, "valid")
 
 
-@fuzz_settings(5)
+@fuzz_settings(20)
 @given(data=st.data())
 def test_a_damaged_airframe_toml_through_the_cli_exits_0_or_2(data, tmp_path_factory):
     tmp = tmp_path_factory.getbasetemp() / "fuzz-airframe-cli"
@@ -125,7 +122,7 @@ def test_a_damaged_gains_file_reads_or_gives_one_clean_line(data, tmp_path_facto
         TALLY.add("gains", kind, "valid")
 
 
-@fuzz_settings(5)
+@fuzz_settings(20)
 @given(data=st.data())
 def test_a_damaged_gains_file_given_to_a_scenario_through_the_cli_exits_0_or_2(
     data, tmp_path_factory

@@ -13,8 +13,6 @@ fixed seeds (derandomize).
 
 from __future__ import annotations
 
-import contextlib
-import io
 import json
 import shutil
 import subprocess
@@ -26,6 +24,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from skysurf.config.loader import bundled_scenarios_dir
+from tests.conftest import cli_in_process
 from tests.fuzz.conftest import TALLY
 from tests.fuzz.mutations import (
     damage,
@@ -102,12 +101,9 @@ def _check(code: int, err: str, folder: Path, target: Path, what: str, kind: str
 
 def _in_process(argv: list[str]) -> tuple[int, str]:
     """`skysurf` in this process: its exit code and what it wrote to stderr."""
-    from skysurf.cli import main
-
-    err, out = io.StringIO(), io.StringIO()
-    with within(60), contextlib.redirect_stderr(err), contextlib.redirect_stdout(out):
-        code = main(argv)
-    return code, err.getvalue()
+    with within(60):
+        r = cli_in_process(*argv)
+    return r.returncode, r.stderr
 
 
 @fuzz_settings(150)

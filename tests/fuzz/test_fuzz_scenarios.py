@@ -3,16 +3,15 @@ renamed, retyped, out of range, nested wrongly, huge numbers, NaN and inf, non-U
 truncation), either loads into a valid scenario or is refused with one line naming the file
 and, for a damaged key, the key. Never another exception.
 
-Budget: 60 examples per bundled scenario in-process (load_scenario, then what `skysurf run`
-derives from a scenario before JSBSim starts), and 8 through `skysurf validate` in a
-subprocess (exit 0, or exit 2 with one line on stderr and no traceback). Seeds are fixed
-(derandomize), so CI replays the same inputs.
+Budget: 60 examples per bundled scenario through the loader (load_scenario, then what
+`skysurf run` derives from a scenario before JSBSim starts), and 30 through the entry point of
+`skysurf validate` in this process (exit 0, or exit 2 with one line on stderr, and no
+exception; a process per example cost ~0.6 s of start-up, and a real process for a bad
+scenario is tests/cli/test_scenario_errors.py's). Seeds are fixed (derandomize), so CI replays
+the same inputs.
 """
 
 from __future__ import annotations
-
-import subprocess
-import sys
 
 import pytest
 from hypothesis import given
@@ -32,6 +31,7 @@ from skysurf.config.scenario import (
     thermal_spawn_config,
 )
 from skysurf.errors import InputError
+from tests.conftest import cli_in_process
 from tests.fuzz.conftest import TALLY
 from tests.fuzz.mutations import (
     damage,
@@ -91,20 +91,15 @@ def test_a_damaged_scenario_loads_or_gives_one_clean_line(bundled, data, tmp_pat
         TALLY.add("scenario", kind, "valid")
 
 
-@fuzz_settings(8)
+@fuzz_settings(30)
 @given(data=st.data())
 def test_a_damaged_scenario_through_the_cli_exits_0_or_2_with_one_line(data, tmp_path_factory):
     tmp = tmp_path_factory.getbasetemp() / "fuzz-scenarios-cli"
     tmp.mkdir(exist_ok=True)
     bundled = data.draw(st.sampled_from(BUNDLED))
     kind, path = _damaged(data.draw, bundled, tmp)
-    r = subprocess.run(
-        [sys.executable, "-m", "skysurf", "validate", str(path)],
-        capture_output=True,
-        text=True,
-        timeout=120,
-    )
-    assert "Traceback" not in r.stderr, r.stderr
+    with within(30):
+        r = cli_in_process("validate", str(path))
     assert r.returncode in (0, 2), r.stderr
     if r.returncode == 2:
         assert r.stdout == ""
