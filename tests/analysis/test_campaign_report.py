@@ -10,8 +10,6 @@ from __future__ import annotations
 import json
 import math
 import shutil
-import subprocess
-import sys
 from html.parser import HTMLParser
 from pathlib import Path
 
@@ -33,6 +31,7 @@ from skysurf.experiments.campaign import (
 from skysurf.experiments.tables import TABLES
 from skysurf.runfolder import Summary, write_json
 from tests.analysis.test_report import PNG_SIGNATURE, _axes_ink, _by_gid, _ink_fraction, _span
+from tests.conftest import cli_in_process
 
 QUICK = bundled_scenarios_dir() / "quick.toml"
 STRATEGIES = ("non-cooperative", "proposed-rho1", "oracle")
@@ -130,7 +129,11 @@ def campaign(tmp_path_factory) -> Path:
 
 @pytest.fixture(scope="module")
 def reported(campaign) -> Path:
-    write_report(campaign)
+    """The campaign reported through `skysurf report` (its entry point, in this process): the
+    tests below read the figures and the page the command wrote."""
+    r = cli_in_process("report", str(campaign))
+    assert r.returncode == 0, r.stderr
+    assert str(campaign / REPORT_DIR / "report.md") in r.stdout
     return campaign
 
 
@@ -397,19 +400,10 @@ def test_write_report_refuses_a_folder_that_is_neither(tmp_path):
     assert "summary.json" in str(info.value) and str(tmp_path) in str(info.value)
 
 
-def _cli(*args: str) -> subprocess.CompletedProcess:
-    return subprocess.run(
-        [sys.executable, "-m", "skysurf", *args], capture_output=True, text=True, timeout=300
-    )
-
-
-def test_the_cli_reports_a_campaign_and_rejects_other_folders_in_one_line(campaign, tmp_path):
-    copy = tmp_path / "camp"
-    shutil.copytree(campaign, copy, ignore=shutil.ignore_patterns(REPORT_DIR))
-    r = _cli("report", str(copy))
-    assert r.returncode == 0, r.stderr
-    assert str(copy / REPORT_DIR / "report.md") in r.stdout
-    assert len(list((copy / REPORT_DIR).glob("box_*.png"))) == len(cr.CAMPAIGN_FIGURES)
-    r = _cli("report", str(tmp_path / "nothing"))
-    assert r.returncode == 2 and "Traceback" not in r.stderr
+def test_the_cli_reports_a_campaign_and_rejects_other_folders_in_one_line(reported, tmp_path):
+    """The report of the module's campaign came through the CLI (the `reported` fixture); a
+    folder that is neither a run nor a campaign is one line, exit 2."""
+    assert len(list((reported / REPORT_DIR).glob("box_*.png"))) == len(cr.CAMPAIGN_FIGURES)
+    r = cli_in_process("report", str(tmp_path / "nothing"))
+    assert r.returncode == 2 and r.stdout == ""
     assert len(r.stderr.strip().splitlines()) == 1 and "campaign folder" in r.stderr
