@@ -182,11 +182,24 @@ class AllenModel:
             raise ValueError("the allen thermal model needs the altitude")
         h = self.heights(z_m)
         rho = np.sqrt(s) * (self.reach_m / h["r2"])
+        # Both terms are zero from rho = 2 on, where most (position, thermal) pairs of a map
+        # lie: evaluate them only nearer (the same arithmetic per element; w_c, w_bar and
+        # s_wd are never negative, so the rest is +0.0 as the full evaluation gives).
+        out = np.zeros(rho.shape)
+        near = np.nonzero(rho < 2.0)
+        if near[0].size == 0:
+            return out
+        r = rho[near]
+
+        def at(a: FloatArray) -> FloatArray:
+            return np.broadcast_to(a, rho.shape)[near]
+
         k = _TABLE[h["row"]]
-        ws = _bell(rho, k[..., 1], k[..., 2], k[..., 3], k[..., 4])
-        ring = (math.pi / 6.0) * np.sin(math.pi * rho)
-        ring = np.where((rho > h["ratio"]) & (rho < 2.0), np.minimum(ring, 0.0), 0.0)
-        return ws * h["wc"] + ring * h["s_wd"] * h["wbar"]
+        ws = _bell(r, at(k[..., 1]), at(k[..., 2]), at(k[..., 3]), at(k[..., 4]))
+        ring = (math.pi / 6.0) * np.sin(math.pi * r)
+        ring = np.where(r > at(h["ratio"]), np.minimum(ring, 0.0), 0.0)
+        out[near] = ws * at(h["wc"]) + ring * at(h["s_wd"]) * at(h["wbar"])
+        return out
 
     def _scalar_height(self, z_m: float) -> tuple[float, float, float, float, float, int]:
         """x, r2, r1/r2, w_bar/w*, w_c/w* and the table row at one altitude (plain Python)."""
