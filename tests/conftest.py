@@ -2,7 +2,7 @@
 
 Every test is in exactly one tier (markers registered in pyproject.toml):
 
-- ``unit``: no JSBSim, the fast tier (``pytest -m unit``, about a minute on two cores);
+- ``unit``: no JSBSim, the fast tier (``pytest -m unit``, about 50 s on two cores);
 - ``flight``: closed-loop JSBSim (a mission, an autopilot episode, a ``skysurf`` command that
   flies), seconds to a minute each;
 - ``campaign``: several runs (campaigns, benchmarks over seeds).
