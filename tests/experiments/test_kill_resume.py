@@ -4,9 +4,10 @@ flight, then resumed with --resume. The finished run is kept (its files untouche
 again), the run in flight is flown again from scratch, and the campaign's tables and run
 folders equal those of a campaign that was never interrupted.
 
-Two runs on two workers: a 1-glider and a 3-glider mission of scenarios/quick.toml for 3
-min, started together (largest fleet first); the 1-glider one ends first, by about a second
-of wall time, and the kill comes as soon as its summary.json exists.
+Two 3-glider missions of scenarios/quick.toml for 3 min (seeds 1 and 2) on one worker, so
+they fly one after the other in the campaign's order: the kill comes as soon as seed 1's
+summary.json exists, while seed 2 has a whole flight still to go. (Two runs started together
+on two workers raced: a worker that started late let the longer run finish first.)
 """
 
 from __future__ import annotations
@@ -31,9 +32,9 @@ REPO = Path(__file__).resolve().parents[2]
 QUICK = REPO / "scenarios" / "quick.toml"
 STRATEGY = "non-cooperative"
 DURATION_H = 0.05
-SHORT, LONG = f"s-{STRATEGY}_g1_seed1", f"s-{STRATEGY}_g3_seed1"
-ARGS = ["--gliders", "1,3", "--strategies", STRATEGY, "--seeds", "1"]
-ARGS += ["--duration-h", str(DURATION_H), "--workers", "2", "--quiet"]
+FIRST, SECOND = f"s-{STRATEGY}_g3_seed1", f"s-{STRATEGY}_g3_seed2"
+ARGS = ["--gliders", "3", "--strategies", STRATEGY, "--seeds", "1-2"]
+ARGS += ["--duration-h", str(DURATION_H), "--workers", "1", "--quiet"]
 
 
 def _diff_folders():
@@ -48,7 +49,7 @@ def _diff_folders():
 @pytest.fixture(scope="module")
 def uninterrupted(tmp_path_factory):
     out = tmp_path_factory.mktemp("whole") / "c"
-    spec = CampaignSpec(QUICK, parse_fleet("1,3"), (STRATEGY,), parse_seeds("1"), DURATION_H, out)
+    spec = CampaignSpec(QUICK, parse_fleet("3"), (STRATEGY,), parse_seeds("1-2"), DURATION_H, out)
     result = run_campaign(spec, workers=2, progress=False)
     assert result.ok and result.n_flown == 2
     return out
@@ -82,7 +83,7 @@ def test_a_campaign_killed_mid_run_resumes_to_the_uninterrupted_tables(
     out = tmp_path / "killed"
     proc = _skysurf(*ARGS, "--out", str(out))
     deadline = time.monotonic() + 120.0
-    while time.monotonic() < deadline and not (out / "runs" / SHORT / "summary.json").exists():
+    while time.monotonic() < deadline and not (out / "runs" / FIRST / "summary.json").exists():
         time.sleep(0.02)
     workers = psutil.Process(proc.pid).children(recursive=True)
     proc.send_signal(getattr(signal, how))
@@ -92,11 +93,11 @@ def test_a_campaign_killed_mid_run_resumes_to_the_uninterrupted_tables(
     # into the campaign folder while it is resumed
     _, alive = psutil.wait_procs(workers, timeout=30)
     assert not alive
-    assert (out / "runs" / SHORT / "summary.json").is_file(), "the short run never finished"
-    assert not (out / "runs" / LONG / "summary.json").exists(), "the long run was not in flight"
+    assert (out / "runs" / FIRST / "summary.json").is_file(), "the first run never finished"
+    assert not (out / "runs" / SECOND / "summary.json").exists(), "the second run was not in flight"
     meta = json.loads((out / "campaign.json").read_text())
     assert meta["status"] == ("running" if how == "SIGKILL" else "interrupted")
-    kept = _files(out / "runs" / SHORT)
+    kept = _files(out / "runs" / FIRST)
     killed_at_ns = time.time_ns()
 
     again = _skysurf(*ARGS, "--out", str(out), "--resume", "--json")
@@ -104,14 +105,14 @@ def test_a_campaign_killed_mid_run_resumes_to_the_uninterrupted_tables(
     assert again.returncode == 0, err
     report = json.loads(stdout)
     assert (report["flown"], report["resumed"], report["failed"]) == (1, 1, {})
-    assert _files(out / "runs" / SHORT) == kept  # kept: the same files, not written again
-    flown = _files(out / "runs" / LONG)
+    assert _files(out / "runs" / FIRST) == kept  # kept: the same files, not written again
+    flown = _files(out / "runs" / SECOND)
     assert "summary.json" in flown and min(flown.values()) > killed_at_ns  # all new
     assert json.loads((out / "campaign.json").read_text())["status"] == "finished"
     for name in ("runs", "gliders"):
         pd.testing.assert_frame_equal(_table(out, name), _table(uninterrupted, name))
     diff = _diff_folders()
-    for run in (SHORT, LONG):
+    for run in (FIRST, SECOND):
         assert diff(out / "runs" / run, uninterrupted / "runs" / run) == [], run
     for name in ("flight_time", "updrafts", "targets", "battery"):
         table = f"tables/{name}.csv"
