@@ -4,13 +4,14 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-import torch
 
 from skysurf.tuning.runner import tune
 
 
 @pytest.mark.parametrize(("method", "budget"), [("nsga3", 30), ("remo", 34), ("default", 1)])
 def test_baseline_runs_within_budget(short_reference, method, budget):
+    import torch  # here, not at the top: collecting the unit tier need not load torch
+
     np_before = np.random.get_state()[1].copy()
     torch_before = torch.random.get_rng_state().clone()
     r = tune("roll", method, budget, 2, reference=short_reference)
