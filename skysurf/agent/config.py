@@ -42,6 +42,9 @@ class PilotConfig:
     # a searching orbit circles the mapped centre at this fraction of the lift's radius (inside
     # the core, where the updraft is; never tighter than a turn at the circling bank)
     searching_radius_frac: float = 0.5
+    # lift met in a searching orbit while a glider passes in the stacking band holds the first
+    # turn back (the passing rule): the orbit's turn starts again, up to this many times
+    searching_holds_max: int = 2
     roi_margin_m: float = 0.0
     roi_safe_margin_m: float = 200.0
     waypoint_inset_m: float = 60.0  # waypoints lie this far inside the RoI (turns stay in)

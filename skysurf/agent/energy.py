@@ -68,6 +68,14 @@ class EnergySensor:
         self.e_ddot_mps2 = 0.0  # the total energy's second derivative (centring)
         self.lift_onset = False  # the detector fired since the last decision took it
 
+    @property
+    def in_lift(self) -> bool:
+        """The detector holds lift now: the level whose rising edge is an onset (the paper's
+        detector in a run of at least its window; the EKF's trigger above its threshold)."""
+        if self.trigger is not None:
+            return self.trigger.filtered_mps > self.trigger.threshold_mps
+        return self.detector.in_lift
+
     def update(self, s: SensedState) -> None:
         """One guidance-rate sample of the vario; netto and the onset flag follow."""
         if s.throttle > 0.0:

@@ -19,6 +19,7 @@ class Orbit:
     centre_xy: tuple[float, float]
     radius_m: float = 0.0  # a searching orbit's radius
     turned_rad: float = 0.0
+    holds: int = 0  # times its turn started again (lift met, the first turn held back)
     samples: list[tuple[float, float, float]] = field(default_factory=list)  # x, y, netto
 
     @property

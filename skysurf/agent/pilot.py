@@ -15,6 +15,7 @@ reason. The parts, one purpose each:
 
 from __future__ import annotations
 
+import dataclasses
 import math
 from collections import deque
 from collections.abc import Callable
@@ -30,7 +31,7 @@ from skysurf.agent.lift_source import lift_source_for
 from skysurf.agent.memory import MissionMemory, MissionMessage
 from skysurf.agent.messages import LiftBroadcast
 from skysurf.agent.orbit import Orbit, orbit_heading
-from skysurf.agent.rules import Situation, next_state
+from skysurf.agent.rules import Situation, lift_met, next_state
 from skysurf.agent.separation import SeparationGuard, Zones, turn_rate_rad_s
 from skysurf.agent.states import CIRCLING, NAVIGATION, SOARING, SoarState, Task, Transition
 from skysurf.agent.tasking import TASK_CYCLE, Tasking
@@ -157,6 +158,7 @@ class Pilot:
         # climb over a whole weak-lift window (it is never told; it stays failed)
         self.motor_failed = False
         self._orbit: Orbit | None = None
+        self._orbit_held = False  # the last decision held a searching orbit's turn back
         self._target_feature: int | None = None  # the lift map feature flown to or circled
         self._core_radius_m = cfg.thermal_radius_guess_m
         self._hold_radius_m: float | None = None  # holding for room at a taken lift
@@ -376,6 +378,8 @@ class Pilot:
             if self.state is not SoarState.GO_TO_MAPPED_LIFT:
                 self._switch(s, tasking.navigation_state(), f"task {tasking.task.value}")
         sit = self._situation(s)
+        if self._hold_orbit(sit):
+            sit = dataclasses.replace(sit, orbit_complete=False)
         self.energy.lift_onset = False
         d = next_state(sit, self.cfg.thresholds, self._resume())
         if (
@@ -401,6 +405,26 @@ class Pilot:
         self._plan_hop(s)
         self._note_motor(s)
         return self.transitions_since(s.t_s)
+
+    def _hold_orbit(self, sit: Situation) -> bool:
+        """Lift met in a searching orbit and the first turn held back by a glider passing in
+        the stacking band: the orbit's turn starts again, so that the search does not end "no
+        lift" in lift the passer will have left (once per hold, at most
+        ``searching_holds_max`` times per orbit)."""
+        o = self._orbit
+        held = (
+            self.state is SoarState.SEARCHING_ORBIT
+            and o is not None
+            and sit.crowded
+            and lift_met(sit)
+        )
+        first = held and not self._orbit_held
+        self._orbit_held = held
+        if not first or o.holds >= self.cfg.searching_holds_max:
+            return False
+        o.holds += 1
+        o.turned_rad = 0.0
+        return True
 
     def _note_motor(self, s: SensedState) -> None:
         """Whether the command flown next asks for the motor (the engine state, not paused
@@ -496,6 +520,7 @@ class Pilot:
             inside_roi=inside,
             well_inside_roi=well_inside,
             lift_onset=self.energy.lift_onset,
+            in_lift=self.energy.in_lift,
             near_rejected_lift=self.strategy.keeps_maps
             and self.lift_map.is_rejected_near(s.x_m, s.y_m, s.t_s),
             orbit_complete=orbit_done,

@@ -26,6 +26,7 @@ class Situation:
     inside_roi: bool
     well_inside_roi: bool
     lift_onset: bool = False  # the vario detector just fired
+    in_lift: bool = False  # the detector holds lift now (the level of which an onset is the edge)
     near_rejected_lift: bool = False
     orbit_complete: bool = False  # 360 deg of heading accumulated in the circling state
     w_c_mps: float | None = None  # climb estimate of the evaluation orbit (first_turn)
@@ -84,11 +85,18 @@ def rule_floor(s: Situation, th: Thresholds, resume: SoarState) -> Decision:
     return None
 
 
+def lift_met(s: Situation) -> bool:
+    """An onset of the detector; in a searching orbit, lift held now as well: the orbit looks
+    for lift at a mapped place, and a glider that is already in it there (it arrived in it,
+    or its onset came while a passing glider held the first turn back) has met it."""
+    return s.lift_onset or (s.state is SoarState.SEARCHING_ORBIT and s.in_lift)
+
+
 def rule_lift_met(s: Situation, th: Thresholds) -> Decision:
     """eta_lift: unmapped lift met while navigating (or while searching for a mapped one)."""
     searching = s.state in NAVIGATION or s.state is SoarState.SEARCHING_ORBIT
     free = not (s.near_rejected_lift or s.crowded or s.zone_near)
-    if searching and s.lift_onset and free and s.alt_m < th.z_max_m:
+    if searching and lift_met(s) and free and s.alt_m < th.z_max_m:
         return SoarState.FIRST_TURN, "lift met (vario above expected sink)"
     return None
 

@@ -47,6 +47,12 @@ CASES = [
     (sit(lift_onset=True), S.FIRST_TURN, "lift met"),
     (sit(state=S.EXPLORE, lift_onset=True), S.FIRST_TURN, "lift met"),
     (sit(state=S.SEARCHING_ORBIT, lift_onset=True), S.FIRST_TURN, "lift met"),
+    # a searching orbit flown in lift has met it without a new onset (it arrived in the lift,
+    # or the onset came while a passing glider held the turn back); elsewhere only an onset
+    (sit(state=S.SEARCHING_ORBIT, in_lift=True), S.FIRST_TURN, "lift met"),
+    (sit(state=S.SEARCHING_ORBIT, in_lift=True, crowded=True), None, ""),
+    (sit(in_lift=True), None, ""),
+    (sit(state=S.EXPLORE, in_lift=True), None, ""),
     (sit(lift_onset=True, near_rejected_lift=True), None, ""),
     (sit(lift_onset=True, alt_m=1000.0), None, ""),
     (sit(state=S.FIRST_TURN, orbit_complete=False, time_in_state_s=20.0), None, ""),
