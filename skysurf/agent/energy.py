@@ -33,6 +33,11 @@ class NettoTrigger:
         self._armed = True
         self._t_s = math.nan
 
+    @property
+    def above(self) -> bool:
+        """The filtered netto is above the threshold now (the level an onset rises through)."""
+        return self.filtered_mps > self.threshold_mps
+
     def update(self, t_s: float, netto_mps: float) -> bool:
         """One netto sample; True on the sample where lift is met."""
         if not math.isnan(self._t_s):  # from 0 at the first sample: no start-up transient
@@ -73,7 +78,7 @@ class EnergySensor:
         """The detector holds lift now: the level whose rising edge is an onset (the paper's
         detector in a run of at least its window; the EKF's trigger above its threshold)."""
         if self.trigger is not None:
-            return self.trigger.filtered_mps > self.trigger.threshold_mps
+            return self.trigger.above
         return self.detector.in_lift
 
     def update(self, s: SensedState) -> None:
