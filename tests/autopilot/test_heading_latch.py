@@ -28,18 +28,24 @@ V_MPS = 9.5
 PSI0_DEG = 5.0
 
 
+def _gliding(psi_deg: float) -> tuple[Glider, Autopilot, FlightLoop]:
+    """A glider in heading hold on ``psi_deg``, settled for 10 s of straight glide."""
+    g = Glider()
+    g.reset(InitialState(alt_m=600.0, tas_mps=V_MPS, heading_rad=math.radians(psi_deg)))
+    ap = Autopilot(g)
+    ap.command(Setpoints(airspeed_mps=V_MPS, heading_rad=math.radians(psi_deg)))
+    ap.engage(FlightMode.GLIDE, LateralMode.HEADING)
+    loop = FlightLoop([g], ThermalField([]))
+    loop.advance(10 * WIND_HZ)
+    return g, ap, loop
+
+
 def _turn_back(offset_deg: float, seconds: float = 30.0):
     """Glide straight on PSI0 for 10 s, then head for a point 300 m behind the glider (offset
     by ``offset_deg`` from dead astern), the bearing renewed at the guidance rate as the
     mission does. Returns the bank commands, the glider's last heading error and whether
     the control watch fired."""
-    g = Glider()
-    g.reset(InitialState(alt_m=600.0, tas_mps=V_MPS, heading_rad=math.radians(PSI0_DEG)))
-    ap = Autopilot(g)
-    ap.command(Setpoints(airspeed_mps=V_MPS, heading_rad=math.radians(PSI0_DEG)))
-    ap.engage(FlightMode.GLIDE, LateralMode.HEADING)
-    loop = FlightLoop([g], ThermalField([]))
-    loop.advance(10 * WIND_HZ)
+    g, ap, loop = _gliding(PSI0_DEG)
     s = g.state()
     astern = math.radians(PSI0_DEG + 180.0 + offset_deg)
     goal = (s.x_m + 300.0 * math.sin(astern), s.y_m + 300.0 * math.cos(astern))
@@ -76,13 +82,7 @@ def test_a_setpoint_behind_the_glider_is_flown_round_in_one_turn(offset_deg):
 
 def test_a_setpoint_within_the_latch_still_takes_the_short_way():
     """Short of 150 deg the latch is idle: 120 deg to the left is a left turn."""
-    g = Glider()
-    g.reset(InitialState(alt_m=600.0, tas_mps=V_MPS, heading_rad=0.0))
-    ap = Autopilot(g)
-    ap.command(Setpoints(airspeed_mps=V_MPS, heading_rad=0.0))
-    ap.engage(FlightMode.GLIDE, LateralMode.HEADING)
-    loop = FlightLoop([g], ThermalField([]))
-    loop.advance(10 * WIND_HZ)
+    g, ap, loop = _gliding(0.0)
     ap.command(Setpoints(airspeed_mps=V_MPS, heading_rad=math.radians(-120.0)))
     loop.advance(WIND_HZ)
     assert g.get("ap/heading-bank-cmd-rad") < -math.radians(30.0)
